@@ -5,6 +5,7 @@ import functools
 import sys
 
 import click
+from click.core import ParameterSource
 
 from kss747 import outputs, plots
 from kss747.errors import Kss747Error
@@ -61,26 +62,29 @@ def check_outputs(*data: str | None, plot: str | None = None, inputs=()) -> None
 @click.option("--saturate", is_flag=True,
               help="Clip inputs outside their word's range and report the frames "
                    "(default: refuse the run).")
-@click.option("--list", "list_only", is_flag=True, help="List the scenarios and exit.")
+@click.option("--list", "list_only", is_flag=True,
+              help="List the scenarios and exit (takes no other option).")
+@click.pass_context
 @fails_cleanly
-def fly_cmd(scenario_name: str | None, seconds: float | None, out: str | None,
-            csv_path: str | None,
-            plot: str | None, reference: bool, saturate: bool, list_only: bool) -> None:
+def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
+            out: str | None, csv_path: str | None, plot: str | None, reference: bool,
+            saturate: bool, list_only: bool) -> None:
     """Fly the main job: MAINMN1 then MAINMN2 (1975) every 50 ms frame on the emulated
     Sigma 2, fed by a scenario, the six commands turned into leg lengths."""
     from kss747 import catalog, harness
     from kss747.scenarios import check_seconds
 
+    scenario = catalog.get(scenario_name or catalog.DEFAULT)  # a bad name fails, --list or not
     if list_only:
+        _alone(ctx, "list_only")
         for name, sc in catalog.scenarios().items():
             click.echo(f"{name:18s} {sc.kind:9s} {sc.description}")
         return
     say = _stdout_guard(out=out, csv=csv_path, plot=plot)
     if seconds is not None:
         check_seconds(seconds)
-    scenario = catalog.get(scenario_name or catalog.DEFAULT)
     seconds = seconds if seconds is not None else scenario.seconds or DEFAULT_SECONDS
-    check_outputs(out, csv_path, plot=plot, inputs=[scenario_name] if scenario_name else [])
+    check_outputs(out, csv_path, plot=plot, inputs=_scenario_files(scenario_name))
     flight = _fly_with_progress(harness, scenario, seconds, not reference, saturate)
     say(format_summary(flight))
     for path, data in ((out, harness.npz_bytes), (csv_path, harness.csv_text)):
@@ -90,6 +94,22 @@ def fly_cmd(scenario_name: str | None, seconds: float | None, out: str | None,
     if plot:
         plots.plot_flight(plot, flight)
         say(f"plot written to {plot}")
+
+
+def _scenario_files(scenario: str | None) -> list[str]:
+    """The file a --scenario value names (none for a catalog name): an input, never an output."""
+    from kss747 import catalog
+    return [] if scenario is None or scenario in catalog.names() else [scenario]
+
+
+def _alone(ctx: click.Context, flag: str) -> None:
+    """A usage error naming the options given with ``flag`` (a parameter name), which takes
+    none: an option is never silently ignored."""
+    others = [p.opts[-1] for p in ctx.command.params if p.name != flag
+              and ctx.get_parameter_source(p.name) is not ParameterSource.DEFAULT]
+    if others:
+        option = next(p.opts[-1] for p in ctx.command.params if p.name == flag)
+        raise click.UsageError(f"{option} takes no other option (got {', '.join(others)})")
 
 
 def _stdout_guard(**paths: str | None):
@@ -220,7 +240,8 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
     from kss747 import timing_report as tr
     from sigma2.timing import DEFAULT_TIMING
 
-    check_outputs(listing_path)
+    say = _stdout_guard(listing=listing_path)
+    check_outputs(listing_path, inputs=_scenario_files(scenario))
     flight = harness.fly(scenario, seconds, profile=True)
     report = tr.from_flight(flight, DEFAULT_TIMING)
     if listing_path:
@@ -228,9 +249,9 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
         outputs.write_file(listing_path, tr.program_listings(
             image.sources, image.sections, flight.profile, DEFAULT_TIMING, flight.frames))
     if as_json:
-        click.echo(json.dumps(tr.to_json(report, {"seconds": seconds}), indent=1))
+        say(json.dumps(tr.to_json(report, {"seconds": seconds}), indent=1))
     else:
-        click.echo(tr.format_text(report), nl=False)
+        say(tr.format_text(report), nl=False)
     if listing_path:
         click.echo(f"per-line profile written to {listing_path}", err=True)
 
@@ -306,8 +327,12 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
 
     from kss747 import sweep
 
-    if address and workers:
+    if address is not None and not address.strip():
+        raise click.UsageError("--dask: no address given (e.g. tcp://127.0.0.1:8786)")
+    if address is not None and workers is not None:
         raise click.UsageError("--workers is for local runs; a Dask cluster has its own")
+    if out == "-":                                     # README "Files": - is standard output
+        out = None
     if out:
         check_outputs(out, inputs=[spec])
         sweep.check_table_path(out)

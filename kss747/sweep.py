@@ -676,7 +676,9 @@ def run_sweep(spec: Spec, *, workers: int | None = None, address: str | None = N
     """Fly every run of ``spec``: in ``workers`` local processes (default: every core), or on
     the Dask scheduler at ``address``; ``progress(1)`` after each finished run."""
     start = time.perf_counter()
-    if address:
+    if address is not None:                        # ("" is no address: refused, not local)
+        if not address.strip():
+            raise SweepError("no Dask scheduler address given (e.g. tcp://127.0.0.1:8786)")
         client = dask_client(address)
         try:
             n = max(1, len(client.scheduler_info().get("workers", {})))

@@ -187,3 +187,29 @@ def test_a_run_over_a_second_shows_a_progress_bar_on_stderr():
     assert result.stdout.startswith("kss747 fly: scenario rest")
     quick = kss747("--scenario", "rest", "--seconds", "5", "--reference")
     assert quick.exit_code == 0 and "flying" not in quick.stderr
+
+
+@pytest.mark.parametrize("args", [["--list", "--scenario", "nope"],
+                                  ["--scenario", "nope", "--list", "--seconds", "1"]])
+def test_an_unknown_scenario_is_an_error_even_with_list(args):
+    """Defect: `kss747 fly --list --scenario nope` listed the scenarios and exited 0 (--list
+    returned before the scenario was looked up). Now: exit 1 naming it and every valid name."""
+    result = kss747(*args)
+    assert result.exit_code == 1, result.output
+    assert "unknown scenario 'nope'" in result.output
+    for name in catalog.names():
+        assert name in result.output
+    assert "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("args, named", [
+    (["--seconds", "2"], "--seconds"), (["--scenario", "rest"], "--scenario"),
+    (["--reference", "--out", "x.npz"], "--out, --reference")])
+def test_list_takes_no_other_option(tmp_path, monkeypatch, args, named):
+    """Defect: --list silently ignored every other option (--out wrote nothing, --seconds was
+    unchecked); now a usage error (exit 2) naming the options given with it."""
+    monkeypatch.chdir(tmp_path)
+    result = kss747("--list", *args)
+    assert result.exit_code == 2, result.output
+    assert f"--list takes no other option (got {named})" in result.output
+    assert list(tmp_path.iterdir()) == []

@@ -282,6 +282,16 @@ def test_cli_refuses_bad_outputs_and_schedulers(tmp_path, monkeypatch):
         assert result.output.startswith("Error:") and message in result.output
     result = CliRunner().invoke(main, ["sweep", spec, "--dask", "x:1", "--workers", "2"])
     assert result.exit_code == 2 and "--workers is for local runs" in result.output
+    # defect: an empty --dask address was falsy, so the sweep ran locally (and --workers with
+    # it was accepted): the option was silently ignored
+    for args in (["--dask", ""], ["--dask", " ", "--workers", "2"]):
+        result = CliRunner().invoke(main, ["sweep", spec, *args])
+        assert result.exit_code == 2 and "--dask: no address given" in result.output, args
+    # defect: `--out -` (README "Files": standard output) was refused as "a file without suffix"
+    dash = CliRunner().invoke(main, ["sweep", spec, "--out", "-", "--workers", "1"])
+    assert dash.exit_code == 0 and dash.stdout.startswith("run,scenario,"), dash.output
+    with pytest.raises(sweep.SweepError, match="no Dask scheduler address"):
+        sweep.run_sweep(sweep.load_spec(spec), address="")
     monkeypatch.setattr(sweep, "CONNECT_TIMEOUT_S", 1.0)
     result = CliRunner().invoke(main, ["sweep", spec, "--dask", "tcp://127.0.0.1:9"])
     assert result.exit_code == 1 and "cannot reach the Dask scheduler" in result.output

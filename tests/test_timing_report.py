@@ -433,3 +433,14 @@ def test_readme_excerpt_is_what_the_command_prints():
     printed = set(result.output.splitlines())
     shown = [line for line in excerpt.splitlines() if line != "..."]
     assert len(shown) > 40 and [line for line in shown if line not in printed] == []
+
+
+def test_a_listing_on_standard_output_is_alone_there(tmp_path):
+    """Defect: `kss747 timing --listing -` wrote the per-line profile and the report both to
+    standard output, one after the other; as for `fly` (README "Files"), stdout now holds the
+    file alone and the report goes to stderr."""
+    result = CliRunner().invoke(main, ["timing", "--scenario", "rest", "--seconds", "0.8",
+                                       "--listing", "-"])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.startswith("==== MAINMN1") and "kss747 timing:" not in result.stdout
+    assert result.stderr.startswith("kss747 timing: scenario rest")
