@@ -52,8 +52,8 @@ def check_outputs(*data: str | None, plot: str | None = None, inputs=()) -> None
               help="A named scenario (see --list) or a CSV/NPZ file of SI columns "
                    "[default: the main job's].")
 @click.option("--seconds", type=float, default=None,
-              help="Flight time in seconds (20 frames per second) [default: 60; a scenario "
-                   "file: its whole length].")
+              help="Flight time in seconds, a whole number of 50 ms frames [default: 60; a "
+                   "scenario file: its whole length].")
 @click.option("--out", type=click.Path(dir_okay=False), help="Save the flight (.npz).")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="Save it as CSV.")
 @click.option("--plot", type=click.Path(dir_okay=False),
@@ -223,8 +223,8 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
               help="Scenario to fly (a catalog name or a scenario file).")
 @click.option("--seconds", type=click.FloatRange(min=16 * FRAME_S, max=MAX_SECONDS),
               default=60.0,
-              show_default=True, help="Flight time in seconds (at least the 16 frames of "
-                                      "the 16 bands).")
+              show_default=True, help="Flight time in seconds, a whole number of 50 ms "
+                                      "frames (at least the 16 frames of the 16 bands).")
 @click.option("--json", "as_json", is_flag=True,
               help="Print everything as JSON: per frame and program instructions, cycles and "
                    "microseconds, the bands, the class breakdown, the model's parameters.")
@@ -240,6 +240,9 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
     from kss747 import timing_report as tr
     from sigma2.timing import DEFAULT_TIMING
 
+    from kss747.scenarios import check_seconds
+
+    check_seconds(seconds)
     say = _stdout_guard(listing=listing_path)
     check_outputs(listing_path, inputs=_scenario_files(scenario))
     flight = harness.fly(scenario, seconds, profile=True)
@@ -260,7 +263,8 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
 @click.option("--scenario", "scenario", default="all", show_default=True,
               help="A scenario name, a .csv/.npz scenario file, or 'all' (every named one).")
 @click.option("--seconds", type=click.FloatRange(min=FRAME_S, max=MAX_SECONDS), default=60.0,
-              show_default=True, help="Length of each scenario in seconds.")
+              show_default=True, help="Length of each scenario in seconds (a whole number of "
+                                      "50 ms frames).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
 @click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
               help="Draw the worst cases of each scenario to DIR/compare-NAME.png.")
@@ -276,7 +280,9 @@ def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | No
     from pathlib import Path
 
     from kss747 import catalog, compare
+    from kss747.scenarios import check_seconds
 
+    check_seconds(seconds)
     names = catalog.names() if scenario == "all" else [scenario]
     scenarios = [catalog.get(n) for n in names]
     if departures:

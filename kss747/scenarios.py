@@ -100,13 +100,25 @@ MAX_SECONDS = 3600.0
 derived."""
 
 
+FRAME_TOLERANCE_S = 1e-9
+"""s: how far a duration may lie from a whole number of frames (binary rounding of decimals
+such as 0.15 = 3 frames); 0.07 s (1.4 frames) is refused, not flown as one frame."""
+
+
 def check_seconds(seconds: float) -> float:
     """A run's duration in s: a number (``Kss747ArgumentTypeError`` else: not a bool or a
-    str), finite, at least one frame, at most ``MAX_SECONDS``; else ``ScenarioError``."""
+    str), finite, at least one frame, at most ``MAX_SECONDS``, a whole number of ``FRAME_S``
+    frames (to ``FRAME_TOLERANCE_S``); else ``ScenarioError`` (naming the nearest durations)."""
     s = checks.real(seconds, "seconds", "a number of seconds")
-    if not (math.isfinite(s) and FRAME_S / 2 <= s <= MAX_SECONDS):
+    if not (math.isfinite(s) and FRAME_S - FRAME_TOLERANCE_S <= s <= MAX_SECONDS):
         raise ScenarioError(f"seconds: must be finite, at least one frame ({FRAME_S} s) and at "
                             f"most {MAX_SECONDS:g} s, got {s!r}")
+    frames = s / FRAME_S
+    if abs(round(frames) * FRAME_S - s) > FRAME_TOLERANCE_S:
+        near = sorted({max(1, math.floor(frames)), math.ceil(frames)})
+        raise ScenarioError(f"seconds: {s!r} is not a whole number of {FRAME_S * 1000:g} ms "
+                            f"frames ({frames:.6g} frames); nearest: "
+                            + " or ".join(f"{n * FRAME_S:g} s" for n in near))
     return s
 
 

@@ -52,7 +52,7 @@ from kss747.aircraft import turbulence
 from kss747.errors import Kss747Error, OutputError
 from kss747.frame import FRAME_S
 from kss747.harness import KssImage, build_image, fly, source_files
-from kss747.scenarios import Scenario
+from kss747.scenarios import Scenario, ScenarioError, check_seconds
 from sigma2 import files
 from sigma2.asm import assemble_file
 from sigma2.asm.dec import DecError, dec_word
@@ -151,7 +151,6 @@ INPUT_GROUPS = {
 SCALABLE = {s for group in INPUT_GROUPS.values() for s in group}
 TURBULENCE_KEYS = ("severity", "seed", "model")
 MAX_RUNS = 100_000
-MAX_SECONDS = 24 * 3600.0
 
 
 @dataclass(frozen=True)
@@ -244,7 +243,15 @@ class _Where:
 
 
 def _seconds(where: _Where, value, key: str) -> list[float]:
-    return [where.number(v, k, FRAME_S, MAX_SECONDS) for k, v in where.items(value, key)]
+    """The durations at ``key``: each a number ``scenarios.check_seconds`` takes (a whole
+    number of frames up to its ``MAX_SECONDS``), refused at its key before any run."""
+    out = []
+    for k, v in where.items(value, key):
+        try:
+            out.append(check_seconds(where.number(v, k)))
+        except ScenarioError as exc:
+            where.fail(k, str(exc).removeprefix("seconds: "))
+    return out
 
 
 def _scenario_params(where: _Where, spec: dict) -> list[tuple[tuple[str, Any], ...]]:

@@ -213,3 +213,19 @@ def test_list_takes_no_other_option(tmp_path, monkeypatch, args, named):
     assert result.exit_code == 2, result.output
     assert f"--list takes no other option (got {named})" in result.output
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("command", [["fly", "--scenario", "rest"], ["timing", "--scenario",
+                                     "rest"], ["compare", "--scenario", "rest"],
+                                     ["compare", "--departures", "--scenario", "rest"]])
+def test_every_seconds_option_takes_whole_frames_only(command):
+    """Defect: `kss747 fly --seconds 0.07` flew one 50 ms frame (FRAME_S) and said nothing; every
+    --seconds now refuses a duration that is no whole number of frames before anything runs,
+    naming the nearest valid ones."""
+    seconds = "0.87" if command[0] == "timing" else "0.07"    # timing: at least 16 frames
+    result = CliRunner().invoke(main, [*command, "--seconds", seconds])
+    assert result.exit_code == 1, result.output
+    assert f"seconds: {seconds} is not a whole number of 50 ms frames" in result.output
+    assert ("nearest: 0.85 s or 0.9 s" if command[0] == "timing" else
+            "nearest: 0.05 s or 0.1 s") in result.output
+    assert "Traceback" not in result.output and "peak" not in result.output

@@ -3,6 +3,7 @@ scenario files are read or refused with one located message (issue 9 point 5).""
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -262,3 +263,17 @@ def test_a_bad_npz_file_names_the_column_and_element(tmp_path, change, message):
     np.savez(path, **{**{k: h.si[k] for k in S.REQUIRED_COLUMNS}, **change})
     with pytest.raises(S.ScenarioError, match=message):
         catalog.get(str(path))
+
+
+@pytest.mark.parametrize("seconds, nearest", [(0.07, "0.05 s or 0.1 s"), (0.12, "0.1 s or 0.15 s"),
+                                              (1.01, "1 s or 1.05 s"),
+                                              (3599.99, "3599.95 s or 3600 s")])
+def test_a_duration_must_be_whole_frames(seconds, nearest):
+    """Defect: check_seconds took 0.07 s and frame_times rounded it to one 50 ms frame (FRAME_S,
+    the 20 Hz executive): a duration that is no whole number of frames is refused, naming the
+    nearest ones; binary rounding of whole frames (60.0, 0.15 = 3 frames) is no such case."""
+    with pytest.raises(S.ScenarioError, match=f"not a whole number of 50 ms frames.*nearest: "
+                                              f"{re.escape(nearest)}$"):
+        S.check_seconds(seconds)
+    for whole in (60.0, 0.15, 0.1 + 0.2, 3600, 0.05):
+        assert S.check_seconds(whole) == whole

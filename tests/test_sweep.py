@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -49,7 +50,8 @@ BAD_SPECS = [
     ('scenarios = ["rest"]\ncolour = 1', "spec.toml: colour: unknown key"),
     ("seconds = 3", "spec.toml: scenarios: missing"),
     ('scenarios = ["no-such"]', "spec.toml: scenarios[0]: unknown scenario 'no-such'"),
-    ('scenarios = ["rest"]\nseconds = -1', "spec.toml: seconds: expected a finite number"),
+    ('scenarios = ["rest"]\nseconds = -1',
+     "spec.toml: seconds: must be finite, at least one frame"),
     ('scenarios = ["rest"]\nseconds = [3, "x"]', "spec.toml: seconds[1]: expected a finite"),
     ('scenarios = ["turbulence"]\n[turbulence]\nseverity = 9',
      "spec.toml: turbulence: turbulence severity must be 1..7, not 9"),
@@ -271,6 +273,19 @@ def test_cli_runs_the_readme_example_locally_and_on_a_local_cluster(tmp_path):
     table = sweep.read_csv(local.read_text())
     assert len(table.rows) == len(sweep.load_spec(EXAMPLE).runs)
     assert set(table.column("status")) == {"ok"}
+
+
+def test_spec_durations_are_whole_frames_a_fly_takes(tmp_path):
+    """Defect: a spec's seconds were checked against a 24 h bound of their own and not as whole
+    frames, so `seconds = 0.07` and `seconds = 7200` passed and every run then failed: now the
+    spec is refused at the key (scenarios.check_seconds: whole frames, at most 3600 s)."""
+    for value, message in (("0.07", "seconds: 0.07 is not a whole number of 50 ms frames"),
+                           ("[1, 7200]", "seconds[1]: must be finite, at least one frame"),
+                           ("true", "seconds: expected a finite number")):
+        spec = tmp_path / "s.toml"
+        spec.write_text(f'scenarios = ["rest"]\nseconds = {value}\n')
+        with pytest.raises(sweep.SpecError, match=re.escape(f"{spec}: {message}")):
+            sweep.load_spec(str(spec))
 
 
 def test_cli_refuses_bad_outputs_and_schedulers(tmp_path, monkeypatch):
