@@ -278,7 +278,8 @@ def encode(history: History, saturate: bool = False, image: KssImage | None = No
 
     The n words are ``variables.INPUTS`` in that order: the analogue inputs (range-checked
     against the word and the program's own range, ``variables.program_limits``), BUMPS, then
-    the discretes VBOG, VVXBP, ACTFLG04, DISOP075. ``InputRangeError`` unless ``saturate``.
+    the discretes VBOG, VVXBP, ACTFLG04, DISOP075. ``InputRangeError`` unless ``saturate``
+    (located at the file and row for a history read from a file, ``History.source``).
     A History built in Python is checked whole: every input and discrete, one per ``t``."""
     checks.instance(history, History, "history")
     checks.flag(saturate, "saturate")
@@ -294,8 +295,14 @@ def encode(history: History, saturate: bool = False, image: KssImage | None = No
             name = discrete_of[symbol]
             columns.append(V.discrete_words(name, _column(discretes, name, frames, True))[1])
             continue
-        words, clipped = V.to_words(symbol, _column(si, symbol, frames, False), saturate,
-                                    limits.get(symbol))
+        try:
+            words, clipped = V.to_words(symbol, _column(si, symbol, frames, False), saturate,
+                                        limits.get(symbol))
+        except V.InputRangeError as exc:       # a file's value: name the file and its row
+            where = history.source(exc.frame)
+            if where is None:
+                raise
+            raise exc.at(where) from None
         columns.append(words)
         saturated[symbol] = clipped
     return symbol_addresses(V.INPUTS, image), np.stack(columns, axis=1), saturated

@@ -65,10 +65,19 @@ class History:
     discretes: Mapping[str, np.ndarray]             # DISCRETES -> bool per frame
     aircraft: Mapping[str, np.ndarray] = field(default_factory=dict)  # AIRCRAFT_KEYS (+ more)
     meta: Mapping[str, object] = field(default_factory=dict)          # model, trim, seed, ...
+    rows: tuple[int, ...] = ()                      # a CSV file's line of each frame's row
 
     @property
     def frames(self) -> int:
         return len(self.t)
+
+    def source(self, frame: int) -> str | None:
+        """Where ``frame`` was read from: ``file:line`` (a CSV row), the file (NPZ), or None
+        (a history not read from a file)."""
+        path = self.meta.get("file")
+        if path is None:
+            return None
+        return f"{path}:{self.rows[frame]}" if self.rows else str(path)
 
 
 @dataclass(frozen=True)
@@ -618,7 +627,7 @@ def read_history(path: str) -> History:
     si = {name: si[name] for name in INPUT_SYMBOLS}
     aircraft = {name: columns[name] for name in AIRCRAFT_KEYS if name in columns}
     return History(t=t, si=si, discretes=discretes, aircraft=aircraft,
-                   meta={"scenario": path, "file": path})
+                   meta={"scenario": path, "file": path}, rows=tuple(lines or ()))
 
 
 def first_frames(history: History, seconds: float) -> History:
@@ -629,7 +638,7 @@ def first_frames(history: History, seconds: float) -> History:
                             f"frames ({history.frames * FRAME_S:g} s), {n} asked for")
     cut = {key: {k: v[:n] for k, v in getattr(history, key).items()}
            for key in ("si", "discretes", "aircraft")}
-    return History(t=history.t[:n], meta=history.meta, **cut)
+    return History(t=history.t[:n], meta=history.meta, rows=history.rows[:n], **cut)
 
 
 def file_scenario(path: str) -> Scenario:

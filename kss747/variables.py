@@ -42,15 +42,24 @@ S_X, S_Z = 11.3952, 49.854
 
 
 class InputRangeError(Kss747Error):
-    """An input value that does not fit its word (or the program's own range for it)."""
+    """An input value that does not fit its word (or the program's own range for it).
+    ``where``: the place the value was read from, if a file (``file:line`` of a CSV row, or the
+    file), put before the message; ``at(where)`` is the same error located there."""
 
     def __init__(self, symbol: str, frame: int, value: float, low: float, high: float,
-                 unit: str, why: str):
+                 unit: str, why: str, where: str | None = None):
         self.symbol, self.frame, self.value, self.low, self.high = symbol, frame, value, low, high
+        self.unit, self.why, self.where = unit, why, where
+        column = f"{where}: column {symbol}" if where else symbol
         super().__init__(
-            f"{symbol}: frame {frame} (t = {frame * FRAME_S:.2f} s): {value:.6g} {unit} is outside "
-            f"{low:+.6g} .. {high:+.6g} {unit} ({why}); use saturate=True (kss747 fly "
+            f"{column}: frame {frame} (t = {frame * FRAME_S:.2f} s): {value:.6g} {unit} is "
+            f"outside {low:+.6g} .. {high:+.6g} {unit} ({why}); use saturate=True (kss747 fly "
             f"--saturate) to clip and record the frames")
+
+    def at(self, where: str) -> InputRangeError:
+        """This error, located at ``where``."""
+        return InputRangeError(self.symbol, self.frame, self.value, self.low, self.high,
+                               self.unit, self.why, where)
 
 
 class UnknownVariableError(Kss747Error, KeyError):

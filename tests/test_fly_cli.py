@@ -229,3 +229,21 @@ def test_every_seconds_option_takes_whole_frames_only(command):
     assert ("nearest: 0.85 s or 0.9 s" if command[0] == "timing" else
             "nearest: 0.05 s or 0.1 s") in result.output
     assert "Traceback" not in result.output and "peak" not in result.output
+
+
+def test_an_out_of_range_input_from_a_file_names_the_file_column_and_row(tmp_path):
+    """Defect: an InputRangeError for a scenario file said "VRRD: frame 3 ..." without the file:
+    it now names the file and the column, and for a CSV the line of the frame's row."""
+    from kss747 import scenarios as S
+    h = S.rest(1.0)
+    cols = {k: h.si[k].copy() for k in S.REQUIRED_COLUMNS}
+    cols["VRRD"][[3, 4]] = 5.0                                  # VRRD holds +-4 rad/s^2
+    npz, csv = tmp_path / "hard.npz", tmp_path / "hard.csv"
+    np.savez(npz, **cols)
+    names = list(cols)
+    csv.write_text("# a comment line\n" + ",".join(names) + "\n" + "".join(
+        ",".join(repr(float(cols[n][k])) for n in names) + "\n" for k in range(20)))
+    for path, where in ((npz, f"{npz}: column VRRD"), (csv, f"{csv}:6: column VRRD")):
+        result = kss747("--scenario", str(path), "--seconds", "1")
+        assert result.exit_code == 1, result.output
+        assert f"Error: {where}: frame 3 (t = 0.15 s): 5 rad/s^2 is outside" in result.output
