@@ -125,8 +125,7 @@ def _fly_with_progress(harness, scenario, seconds, fast, saturate):
     """``harness.fly`` with a progress bar on stderr when the run will take over a second."""
     from kss747.scenarios import frame_times
     frames = len(frame_times(seconds))
-    slow = frames > (harness.REFERENCE_CHUNK_FRAMES if not fast else 20_000)
-    if not slow:
+    if not harness.shows_progress(frames, fast):
         return harness.fly(scenario, seconds, fast=fast, saturate=saturate)
     with click.progressbar(length=frames, label="flying", file=sys.stderr,
                            show_pos=True) as bar:

@@ -52,11 +52,11 @@ from sigma2.errors import ArgumentError, ArgumentTypeError, MachineFault
 from sigma2.frames import FrameBudgetExceeded, FrameRun, run_frames
 from sigma2.timing import DEFAULT_TIMING, TimingModel
 
-__all__ = ["ASM_DIR", "BUDGET_PER_FRAME", "CHUNK_FRAMES", "FRAME_END", "FRAME_START", "Flight",
-           "KssImage", "PLACEMENTS", "REFERENCE_CHUNK_FRAMES", "build_image",
-           "cab_specific_force", "columns", "csv_text", "encode", "fly", "fly_words",
-           "input_words", "link_sources", "metadata", "motion_poses", "npz_bytes", "source_files",
-           "symbol_addresses"]
+__all__ = ["ASM_DIR", "BUDGET_PER_FRAME", "CHUNK_FRAMES", "FAST_SECOND_FRAMES", "FRAME_END",
+           "FRAME_START", "Flight", "KssImage", "PLACEMENTS", "REFERENCE_CHUNK_FRAMES",
+           "build_image", "cab_specific_force", "columns", "csv_text", "encode", "fly",
+           "fly_words", "input_words", "link_sources", "metadata", "motion_poses", "npz_bytes",
+           "shows_progress", "source_files", "symbol_addresses"]
 
 ASM_DIR = Path(__file__).resolve().parent / "asm"
 """The assembly sources shipped with the package (the repository's ``asm/``)."""
@@ -171,6 +171,15 @@ CHUNK_FRAMES = 2_000
 """Frames per frame-runner call on the fast path when a progress callback is given."""
 REFERENCE_CHUNK_FRAMES = 100
 """The same on the reference path (about a second of it)."""
+FAST_SECOND_FRAMES = 20_000
+"""About a second of frames on the fast path (including the start of the run)."""
+
+
+def shows_progress(frames: int, fast: bool) -> bool:
+    """Whether a flight of ``frames`` is expected to take over a second, so that ``kss747 fly``
+    shows a progress bar: beyond ``FAST_SECOND_FRAMES`` on the fast path,
+    ``REFERENCE_CHUNK_FRAMES`` on the reference one."""
+    return frames > (FAST_SECOND_FRAMES if fast else REFERENCE_CHUNK_FRAMES)
 
 
 @dataclass(frozen=True, eq=False)

@@ -247,3 +247,15 @@ def test_an_out_of_range_input_from_a_file_names_the_file_column_and_row(tmp_pat
         result = kss747("--scenario", str(path), "--seconds", "1")
         assert result.exit_code == 1, result.output
         assert f"Error: {where}: frame 3 (t = 0.15 s): 5 rad/s^2 is outside" in result.output
+
+
+def test_the_progress_threshold_is_the_harness_constant(monkeypatch):
+    """Defect: the fast path's progress-bar threshold was a literal 20_000 typed in cli.py; it
+    is harness.FAST_SECOND_FRAMES (one source of truth), which the command follows."""
+    from kss747 import harness
+    monkeypatch.setattr(harness, "FAST_SECOND_FRAMES", 10)
+    result = kss747("--scenario", "rest", "--seconds", "1")       # 20 frames, fast path
+    assert result.exit_code == 0, result.output
+    assert result.stderr.startswith("flying")
+    assert harness.shows_progress(11, True) and not harness.shows_progress(10, True)
+    assert harness.shows_progress(harness.REFERENCE_CHUNK_FRAMES + 1, False)
