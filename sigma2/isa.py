@@ -336,6 +336,10 @@ def memory_word(op: int, field: int, *, relative: bool = False, indirect: bool =
     """Encode a memory-reference word: ``field`` is D (0..255) or, if ``relative``, the
     P-relative displacement (−256..+255); ``op`` the 4-bit operation code."""
     op = integer(op, "op", 0, 15)
+    for name, value in (("relative", relative), ("indirect", indirect), ("indexed", indexed),
+                        ("based", based)):
+        if not isinstance(value, bool):
+            raise ArgumentTypeError(f"{name} must be True or False, not {show(value)}")
     if relative:
         field = integer(field, "P-relative displacement", REL_MIN, REL_MAX)
         word = MODE_R | (field & REL_MASK)
