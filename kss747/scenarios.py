@@ -502,15 +502,15 @@ def accelerations_from_forces(si: Mapping[str, np.ndarray], on_ground) -> dict:
 
 def _read_columns(path: str) -> tuple[dict[str, np.ndarray], list[int] | None]:
     """The file's columns (float64) and, for a CSV, the line number of each frame's row."""
-    try:
-        raw = files.read_input(path, MAX_FILE_BYTES, "scenario file")
+    npz = path.lower().endswith(".npz")
+    try:                                     # (a byte order mark, Excel's, is no column name)
+        content = (files.read_input(path, MAX_FILE_BYTES, "scenario file") if npz else
+                   files.read_text(path, MAX_FILE_BYTES, "scenario file", "utf-8-sig"))
     except SourceError as exc:
         raise ScenarioError(str(exc)) from None
-    except OSError as exc:
-        raise ScenarioError(f"{path}: {exc.strerror or exc}") from None
-    if path.lower().endswith(".npz"):
+    if npz:
         try:
-            with np.load(io.BytesIO(raw), allow_pickle=False) as z:
+            with np.load(io.BytesIO(content), allow_pickle=False) as z:
                 columns = {name: z[name] for name in z.files}
         except (OSError, ValueError, zipfile.BadZipFile) as exc:
             raise ScenarioError(f"{path}: not a readable NPZ file ({exc})") from None
@@ -520,11 +520,7 @@ def _read_columns(path: str) -> tuple[dict[str, np.ndarray], list[int] | None]:
                                     f"shape {col.shape} of {col.dtype}")
         _check_names(path, list(columns))
         return {name: col.astype(np.float64) for name, col in columns.items()}, None
-    try:
-        text = raw.decode("utf-8-sig")       # a byte order mark (Excel) is no column name
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"{path}: not UTF-8 text ({exc})") from None
-    return _read_csv(path, text)
+    return _read_csv(path, content)
 
 
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"

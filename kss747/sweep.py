@@ -183,15 +183,9 @@ SPEC_LIMIT = 1 << 20
 
 def _read(path: str) -> dict:
     try:
-        data = files.read_input(path, SPEC_LIMIT, "a sweep spec")
-    except OSError as exc:
-        raise SpecError(f"{path}: cannot read the spec: {exc.strerror or exc}") from None
+        text = files.read_text(path, SPEC_LIMIT, "the spec")
     except SourceError as exc:
         raise SpecError(str(exc)) from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise SpecError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     if path.lower().endswith(".json"):
         try:
             spec = json.loads(text)

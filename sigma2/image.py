@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import NamedTuple
 
 from sigma2.errors import SourceError
-from sigma2.files import IMAGE_LIMIT, read_input
+from sigma2.files import IMAGE_LIMIT, read_text
 from sigma2.isa import MEMORY_WORDS
 
 HEX_FIELD = re.compile(r"[0-9A-Fa-f]{1,4}")
@@ -97,17 +97,7 @@ def parse_image(text: str, path: str = "<image>", memory_words: int = MEMORY_WOR
 
 def read_image(path: str | Path, memory_words: int = MEMORY_WORDS) -> Image:
     """Read and parse an image file (see the module docstring); raise ``SourceError``."""
-    try:
-        data = read_input(str(path), IMAGE_LIMIT, "image")
-    except OSError as exc:
-        raise SourceError(path, 0, 0, f"cannot read image: {exc.strerror or exc}") from None
-    try:
-        text = data.decode("ascii")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        column = exc.start - data.rfind(b"\n", 0, exc.start)
-        raise SourceError(path, line, column, f"byte X'{data[exc.start]:02X}' is not ASCII "
-                                              "(an image is ASCII text)") from None
+    text = read_text(str(path), IMAGE_LIMIT, "image", "ascii")
     return parse_image(text, str(path), memory_words)
 
 

@@ -385,16 +385,8 @@ def calls(m: Machine, a, b, c):
         lambda: isa.copy_word(a, b, c),
         lambda: isa.smp_word(a, b),
         lambda: Counts.from_array(a),
-        lambda: read_or_os_error(a),
+        lambda: read_input(a, 100),      # a missing file too: a SourceError
     ]
-
-
-def read_or_os_error(path):
-    """``files.read_input(path, 100)``; an ``OSError`` (no such file, ...) is documented there."""
-    try:
-        return read_input(path, 100)
-    except OSError:
-        return None
 
 
 def assert_result_or_documented_error(call, m: Machine) -> None:
@@ -462,3 +454,13 @@ def test_p_and_registers_store_exactly_or_refuse(value):
             continue
         assert isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
         assert read() == value
+
+
+def test_memory_word_mode_switches_are_bools():
+    """Found by test_machine_api_raises_only_documented_errors: ``memory_word(0, [],
+    relative=np.array([]))`` raised numpy's ValueError (the truth of an empty array); the mode
+    switches (ISA.md 4: R, I, X, S bits) are bools, anything else an ArgumentTypeError."""
+    for switch in ("relative", "indirect", "indexed", "based"):
+        with pytest.raises(ArgumentTypeError, match=f"{switch} must be True or False"):
+            isa.memory_word(0, 0, **{switch: np.array([], dtype=np.uint16)})
+    assert isa.memory_word(1, 5, indirect=True) == isa.memory_word(1, 5) | isa.MODE_I

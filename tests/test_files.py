@@ -12,7 +12,7 @@ import threading
 import pytest
 
 from sigma2 import files
-from sigma2.errors import SourceError
+from sigma2.errors import ArgumentError, SourceError
 
 
 def entries(directory) -> list[str]:
@@ -234,8 +234,26 @@ def test_read_input_takes_a_regular_file_up_to_its_limit(tmp_path):
     with pytest.raises(SourceError, match=r"in.txt: cannot read source: larger than the limit "
                                           r"of 99 bytes"):
         files.read_input(str(path), 99, "source")
-    with pytest.raises(FileNotFoundError):
+    # (a file that cannot be opened was the OSError, for each of six callers to word)
+    with pytest.raises(SourceError, match=r"none: cannot read input: No such file or directory"):
         files.read_input(str(tmp_path / "none"), 100)
+
+
+def test_read_text_locates_the_first_byte_that_is_not_text(tmp_path):
+    """Defect: the sweep spec, scenario CSV and geometry readers each decoded on their own and
+    named the file only (``not UTF-8 text (byte 9)``); read_text is the one decoder and names the
+    line and column (characters from 1) of the first bad byte."""
+    path = tmp_path / "t.txt"
+    path.write_bytes("a\nbé".encode() + b"\xff\n")          # é: two bytes, one character
+    with pytest.raises(SourceError) as info:
+        files.read_text(str(path), 100, "spec")
+    assert str(info.value) == f"{path}:2:3: cannot read spec: byte X'FF' is not UTF-8 text"
+    path.write_bytes(b"\xef\xbb\xbfname\n")
+    assert files.read_text(str(path), 100, "spec", "utf-8-sig") == "name\n"
+    with pytest.raises(SourceError, match=r"t.txt:1:1: cannot read image: byte X'EF' is not ASCII"):
+        files.read_text(str(path), 100, "image", "ascii")
+    with pytest.raises(ArgumentError):
+        files.read_text(str(path), 100, "spec", "latin-1")
 
 
 def test_read_input_refuses_devices_fifos_and_directories_at_once(tmp_path):

@@ -57,7 +57,7 @@ def test_a_non_ascii_byte_is_located(tmp_path):
     with pytest.raises(SourceError) as info:
         read_image(path)
     assert (info.value.line, info.value.column) == (2, 8)
-    assert info.value.message == "byte X'C3' is not ASCII (an image is ASCII text)"
+    assert info.value.message == "cannot read image: byte X'C3' is not ASCII text"
 
 
 def test_load_image_returns_the_image_and_run_starts_at_its_entry(tmp_path):

@@ -283,7 +283,8 @@ def test_a_binary_object_file_is_a_located_error_not_a_traceback(tmp_path):
     path.write_bytes(b'{"\xc8\x00')
     result = CliRunner().invoke(main, ["link", str(path), "-o", "-"])
     assert result.exit_code == 1 and result.exception.__class__ is SystemExit
-    assert result.stderr == f"error: {path}:1:1: not a sigma2 object file (byte 2 is not UTF-8)\n"
+    assert result.stderr == (f"error: {path}:1:3: cannot read object file: byte X'C8' is not "
+                             "UTF-8 text\n")
 
 
 def test_link_map_lists_csects_and_asect_blocks(tmp_path, objects):

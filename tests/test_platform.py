@@ -450,7 +450,7 @@ def test_cli_bad_geometry_is_one_message(tmp_path, recwarn, text, message):
     result = CliRunner().invoke(main, ["platform", "--geometry", str(path), "--plot", str(plot)])
     # SystemExit: not an uncaught error
     assert result.exit_code == 1 and isinstance(result.exception, SystemExit)
-    assert result.output.startswith(f"Error: {path}: ") and message in result.output
+    assert result.output.startswith(f"Error: {path}:") and message in result.output
     lines = result.output.strip().splitlines()
     assert all(line.startswith(f"{path}: ") for line in lines[1:])
     assert len(lines) == (2 if message == "missing key" else 1)

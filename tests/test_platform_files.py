@@ -118,7 +118,7 @@ def _load(path, text: str | bytes, loader) -> None:
     try:
         loader(path)
     except pf.GeometryError as exc:
-        assert str(exc).startswith(f"{path}: ")
+        assert str(exc).startswith(f"{path}:")        # (a bad byte: FILE:LINE:COLUMN:)
 
 
 @FUZZ

@@ -18,7 +18,7 @@ from kss747 import checks
 from kss747.errors import GeometryError
 from kss747.outputs import write_file
 from sigma2.errors import SourceError
-from sigma2.files import read_input
+from sigma2.files import read_text
 
 from .geometry import Geometry
 
@@ -69,15 +69,10 @@ def read_json(path: str | Path | None, packaged: str, what: str) -> tuple[Any, s
     it by; an unreadable, oversized or invalid file raises GeometryError naming it."""
     where = f"kss747/data/{packaged}" if path is None else checks.path(path, what)
     try:
-        raw = (resources.files("kss747").joinpath("data", packaged).read_bytes() if path is None
-               else read_input(where, DATA_LIMIT, what))
-        text = raw.decode("utf-8")
+        text = (resources.files("kss747").joinpath("data", packaged).read_text("utf-8")
+                if path is None else read_text(where, DATA_LIMIT, what))
     except SourceError as exc:
         raise GeometryError(str(exc)) from None
-    except OSError as exc:
-        raise GeometryError(f"{where}: cannot read ({exc.strerror or exc})") from None
-    except UnicodeDecodeError as exc:
-        raise GeometryError(f"{where}: cannot read (byte {exc.start} is not UTF-8)") from None
     try:
         data = json.loads(text, parse_int=_parse_int, parse_constant=_parse_constant)
     except json.JSONDecodeError as exc:

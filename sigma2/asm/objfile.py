@@ -12,7 +12,7 @@ import re
 from typing import NamedTuple
 
 from sigma2.errors import ArgumentError, SourceError, SourceErrors
-from sigma2.files import OBJECT_LIMIT, read_input
+from sigma2.files import OBJECT_LIMIT, read_text
 from sigma2.intrule import is_int
 
 from .assembler import Assembly
@@ -381,16 +381,10 @@ def check_module(module: Module, where: str) -> None:
 def read_object(path: str) -> list[Module]:
     """The modules of an object file; ``SourceError`` if it cannot be read or is no JSON,
     ``SourceErrors`` (one per problem, named by its JSON path) if it breaks the format."""
+    text = read_text(path, OBJECT_LIMIT, "object file")
     try:
-        data = read_input(path, OBJECT_LIMIT, "object file")
-    except OSError as e:
-        raise SourceError(path, 0, 0, f"cannot read object file: {e.strerror or e}") from None
-    try:
-        doc = json.loads(data.decode("utf-8"), parse_int=_integer, parse_float=_Number,
+        doc = json.loads(text, parse_int=_integer, parse_float=_Number,
                          parse_constant=_Number, object_pairs_hook=_object)
-    except UnicodeDecodeError as e:
-        raise SourceError(path, 1, 1, f"not a sigma2 object file (byte {e.start} is not UTF-8)"
-                          ) from None
     except json.JSONDecodeError as e:
         raise SourceError(path, e.lineno, e.colno, f"not a sigma2 object file: {e.msg}") from None
     except _DuplicateKey as e:

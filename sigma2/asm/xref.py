@@ -26,10 +26,7 @@ def _not_text(path: str, text: str, at: int, what: str) -> SourceError:
 def read_lines(path: str) -> list[str]:
     """The lines of a UTF-8 source file; an unreadable or binary file is a located error."""
     path = checks.path(path, "path")
-    try:
-        data = read_input(path, SOURCE_LIMIT, "source")
-    except OSError as e:
-        raise SourceError(path, 0, 0, f"cannot read source: {e.strerror or e}") from None
+    data = read_input(path, SOURCE_LIMIT, "source")
     try:
         text, bad = data.decode("utf-8-sig"), None
     except UnicodeDecodeError as e:          # the text up to the first bad byte
