@@ -27,19 +27,17 @@ import numpy as np
 
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
-from kss747.variables import signed
+from kss747.variables import INPUTS, WORD_STEPS, signed, variable
 
-LSB = 1.0 / 32768.0
+LSB = 1.0 / WORD_STEPS
 """One LSB of a B0 fraction word."""
 
-ANALOG_INPUTS = (
-    "MFXWB", "MFYWB", "MFZWB", "VCSAB", "VSNAB", "VCSB", "VSNB", "VCSPB", "VSNPB", "VSNRB",
-    "VPR", "VHR", "VRR", "VPRD", "VHRD", "VRRD", "BUMPS",
-)
+INPUT_WORDS = INPUTS
+"""The words the model reads: the harness's inputs (``kss747.variables.INPUTS``)."""
+ANALOG_INPUTS = tuple(s for s in INPUT_WORDS if variable(s).kind == "fraction")
 """Input words the programs read as fractions (UWD..WBD are written by LOOP1 before any read)."""
-DISCRETE_INPUTS = ("VBOG", "VVXBP", "ACTFLG04", "DISOP075")
+DISCRETE_INPUTS = tuple(s for s in INPUT_WORDS if variable(s).kind != "fraction")
 """Words read as bit patterns: on-ground sign, ground speed zero, freeze bits 0880, bit 12."""
-INPUT_WORDS = ANALOG_INPUTS + DISCRETE_INPUTS
 
 CONSTANTS = (
     "KXU1", "KYV1", "KZW1", "KUBBD", "KVBBD", "KWBBD1", "KWBBD2", "KUBC", "KVBC", "KWBC",

@@ -192,6 +192,18 @@ def test_reads_the_words_the_harness_writes():
     assert set(ref.VARIABLES) <= set(variables.VARIABLES)
 
 
+def test_the_input_words_are_variables_own():
+    """Defect: reference.py typed the 21 input symbols again (ANALOG_INPUTS + DISCRETE_INPUTS),
+    a second copy of kss747.variables.INPUTS; now INPUT_WORDS is that tuple, split by each
+    word's kind (fractions read at B0 scale; flags and bit patterns read as words)."""
+    from kss747 import variables
+    assert ref.INPUT_WORDS is variables.INPUTS
+    assert ref.ANALOG_INPUTS + ref.DISCRETE_INPUTS == variables.INPUTS
+    assert ref.DISCRETE_INPUTS == tuple(w[0] for w in variables.DISCRETE_WORDS.values())
+    assert ref.ANALOG_INPUTS[-1] == "BUMPS" and "UWD" not in ref.ANALOG_INPUTS
+    assert ref.LSB == 2.0 ** -15
+
+
 def test_si_values(k):
     run = ref.run(_words(MFXWB=0.1), k)
     assert run.si("UWD")[-1] == pytest.approx(0.1 * 1.748 * 9.81, rel=1e-4)    # Appendix A
