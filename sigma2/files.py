@@ -90,9 +90,20 @@ def check_output(path: str, inputs: Iterable[str] = ()) -> None:
         raise SourceError(path, 0, 0, "cannot write: it is one of the input files")
 
 
+def _identity(target: str) -> tuple[int, int] | str:
+    """What makes ``target`` (a resolved path) one file: its (st_dev, st_ino) if it exists (so
+    two hard links, or one file reached through two mounts, are one), else the path itself."""
+    try:
+        st = os.stat(target)
+    except OSError:
+        return target
+    return st.st_dev, st.st_ino
+
+
 def check_outputs(paths: Iterable[str | None], inputs: Iterable[str] = ()) -> None:
     """``check_output`` for each path given (``None``: no such output), and refuse one regular
-    file named for two outputs (only one of them would survive)."""
+    file named for two outputs (only one of them would survive): the same spelling, a symbolic
+    link to it, or a hard link of it."""
     inputs, seen = tuple(inputs), {}
     for path in paths:
         if path is None:
@@ -101,10 +112,11 @@ def check_outputs(paths: Iterable[str | None], inputs: Iterable[str] = ()) -> No
         if path == "-":
             continue
         target, through = _target(path)
-        if not through and target in seen:
-            raise SourceError(path, 0, 0, f"cannot write: {seen[target]} names the same file "
+        key = _identity(target)
+        if not through and key in seen:
+            raise SourceError(path, 0, 0, f"cannot write: {seen[key]} names the same file "
                                           "for another output")
-        seen[target] = path
+        seen[key] = path
 
 
 def _new_file_mode(target: str) -> int:

@@ -142,6 +142,27 @@ def test_outputs_are_checked_before_anything_is_written(tmp_path):
     assert src.read_text() == " END\n"
 
 
+def test_two_outputs_that_are_one_file_by_its_inode_are_refused(tmp_path):
+    """Defect: check_outputs compared resolved paths only, so two hard links of one file (or
+    one file through a bind mount or another spelling of a directory) passed as two outputs;
+    an existing file is now one by os.stat (st_dev, st_ino)."""
+    a, b = tmp_path / "a.lst", tmp_path / "b.lst"
+    a.write_text("old\n")
+    os.link(a, b)
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "via").symlink_to(tmp_path / "sub")
+    c = tmp_path / "sub" / "c.lst"
+    c.write_text("old\n")
+    for first, second in ((a, b), (str(c), str(tmp_path / "via" / ".." / "sub" / "c.lst")),
+                          (c, tmp_path / "via" / "c.lst")):
+        with pytest.raises(SourceError) as info:
+            files.check_outputs([str(first), str(second)])
+        assert str(info.value) == (f"{second}: cannot write: {first} names the same file for "
+                                   "another output")
+    files.check_outputs([str(a), str(c), str(tmp_path / "new.lst")])       # three files: fine
+    assert a.read_text() == b.read_text() == "old\n"
+
+
 def test_an_unwritable_directory_is_refused(tmp_path):
     if os.geteuid() == 0:
         pytest.skip("root may write anywhere")
