@@ -80,6 +80,31 @@ def test_adrl_word_is_found_by_value_and_nearest_is_used():
     assert w == [0x0851, 0x8DFF, 0x8C01, 0x0851]
 
 
+def test_adrl_words_are_looked_up_by_value_not_scanned():
+    """Defect: each out-of-reach reference compared its target with every ADRL word of the
+    module (8,000 ADRLs + 1,000 LDAs took 1.9 s); the words are indexed by value, so a
+    reference reads only its own value's words (a mapping that refuses a scan suffices), and
+    the nearest one that reaches is still chosen (ISA.md 9, rule 4)."""
+    from sigma2.asm.encode import Context, encode_memory
+    from sigma2.asm.expressions import Value
+    from sigma2.asm.lexer import Field
+    from sigma2.asm.opcodes import INSTRUCTIONS
+
+    class NoScan(dict):
+        def __iter__(self):
+            raise AssertionError("the ADRL words were scanned")
+        keys = values = items = __iter__
+
+    def fail(column, message):
+        raise AssertionError(message)
+    target, here = Value(0x0851), Value(0x0100, "T")
+    adrls = NoScan({target: [Value(0x0000, "T"), Value(0x0101, "T"), Value(0x0300, "T")],
+                    Value(0x0852): [Value(0x0100, "T")]})
+    ctx = Context(here, None, adrls, lambda tokens, column: target, lambda name: None, fail)
+    word = encode_memory(INSTRUCTIONS["LDA"].bits, Field("FLT", 10), ctx)
+    assert word == INSTRUCTIONS["LDA"].bits | 0x0C01         # indirect, P-relative +1: 0101
+
+
 def test_nothing_reaches_is_a_located_error():
     (line, column, message), = errors("   LDA   ACTFLG04")
     assert (line, column) == (1, 10) and "no ADRL word" in message

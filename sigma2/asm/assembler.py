@@ -154,7 +154,7 @@ class _Pass:
         self.warnings: list[SourceError] = []
         self.inputs: list[str] = [file]
         self.pending_equ: list[tuple[Statement, list[str]]] = []   # and the names it uses
-        self.adrls: list[tuple[Value, Value]] = []
+        self.adrls: dict[Value, list[Value]] = {}     # ADRL value -> its words' locations
         self.defs: list[str] = []
         self.entry: Value | None = None
         self.stmt: Statement | None = None
@@ -609,7 +609,8 @@ def _collect_adrls(p: _Pass) -> None:
         if stmt.line.op == "ADRL" and stmt.section and not stmt.errors:
             p.stmt = stmt
             try:
-                p.adrls.append((stmt.section.value(stmt.loc), p.expression(stmt.line.operand)))
+                value = p.expression(stmt.line.operand)
+                p.adrls.setdefault(value, []).append(stmt.section.value(stmt.loc))
             except (SourceError, Undefined):
                 pass      # reported in pass 2
 

@@ -13,7 +13,7 @@ displacement ``a`` (0..255). ``,1`` sets bit 6 (post-index by X1).
 """
 from __future__ import annotations
 
-from typing import Callable, NamedTuple
+from typing import Callable, Mapping, NamedTuple
 
 from sigma2 import isa
 
@@ -26,7 +26,7 @@ class Context(NamedTuple):
 
     here: Value                                # this line's address ($)
     base: Value | None                         # what B holds (BASE), None if unknown
-    adrls: list[tuple[Value, Value]]           # (location, value) of this module's ADRL words
+    adrls: Mapping[Value, list[Value]]         # value -> locations of this module's ADRL words
     evaluate: Callable[[list[Token], int], Value]   # tokens, end column → value (may raise)
     lookup: Callable[[str], Value | None]           # symbol → value, or None if undefined
     error: Callable[[int, str], None]          # raise a located error
@@ -97,7 +97,7 @@ def encode_memory(bits: int, field: Field, ctx: Context) -> int:
     if indirect:
         ctx.error(column, f"{_describe(target, address_tokens)} is out of reach for an indirect "
                           "reference (not in page zero, P-relative range or the base window)")
-    via = [(abs(distance(loc, ctx.here) or 0), loc) for loc, value in ctx.adrls if value == target]
+    via = [(abs(distance(loc, ctx.here) or 0), loc) for loc in ctx.adrls.get(target, ())]
     for _, loc in sorted(via, key=lambda pair: pair[0]):
         reach = _reach(loc, ctx)
         if reach is not None:
