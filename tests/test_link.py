@@ -87,6 +87,19 @@ def test_link_places_relocates_and_resolves(tmp_path, objects):
     assert "* entry 2000" in open(image).read()
 
 
+def test_link_returns_a_linked_image_named_apart_from_an_image_file(objects):
+    """Defect: sigma2.asm.linker.Image and sigma2.image.Image (an image file's cells) shared a
+    name; the linker's result is LinkedImage, and no alias of the old name is left."""
+    from sigma2.asm import linker
+    from sigma2.image import Image
+    linked = link([m for path in objects for m in read_object(path)],
+                  {"MAIN": 0x2000, "OUT": 0x2400})
+    assert type(linked) is linker.LinkedImage and linked._fields == (
+        "words", "bases", "symbols", "entry", "errors", "warnings")
+    assert linked.bases["MAIN"] == 0x2000 and not linked.errors
+    assert not hasattr(linker, "Image") and linker.LinkedImage is not Image
+
+
 def test_link_errors_are_located_at_the_source(tmp_path, objects):
     main_obj, out_obj, table_obj = objects
     twice = asm(tmp_path, "TWICE", "         DEF HELPER\nT2 CSECT\nHELPER DATA 0\n END\n")

@@ -20,7 +20,10 @@ from sigma2.image import image_text as write_image
 from .objfile import Module, ObjWord, check_module
 
 
-class Image(NamedTuple):
+class LinkedImage(NamedTuple):
+    """What ``link`` returns: the linked words by address, each CSECT's base, the DEF'd symbols,
+    the entry, and the errors and warnings (not ``sigma2.image.Image``, an image file's cells)."""
+
     words: dict[int, int]              # address → word
     bases: dict[str, int]              # CSECT → load address
     symbols: dict[str, int]            # DEF'd symbol → address / value
@@ -106,9 +109,9 @@ def _unresolved(m: Module, name: str, w: ObjWord) -> tuple[bool, SourceError]:
 
 
 def link(modules: list[Module], placements: dict[str, int],
-         memory_words: int = isa.MEMORY_WORDS) -> Image:
-    """Link modules into an image; ``ArgumentError`` for a placement naming no CSECT, for a
-    module that breaks the object format (``objfile.check_module``: a ``Module`` built in
+         memory_words: int = isa.MEMORY_WORDS) -> LinkedImage:
+    """Link modules into a ``LinkedImage``; ``ArgumentError`` for a placement naming no CSECT,
+    for a module that breaks the object format (``objfile.check_module``: a ``Module`` built in
     Python is held to the rules of a read one), and for arguments of the wrong type or value
     (``sigma2.checks``)."""
     memory_words = checks.integer(memory_words, "memory_words", 1, checks.WORD_MAX + 1)
@@ -161,10 +164,10 @@ def link(modules: list[Module], placements: dict[str, int],
     if not words and not errors:           # an image holds at least one word (sigma2.image)
         errors.append(SourceError(modules[0].source if modules else "link", 0, 0,
                                   "nothing to load: the modules hold no words"))
-    return Image(words, dict(placements), values, entry, errors, warnings)
+    return LinkedImage(words, dict(placements), values, entry, errors, warnings)
 
 
-def image_text(image: Image, sources: list[str]) -> str:
+def image_text(image: LinkedImage, sources: list[str]) -> str:
     """The image file (``sigma2.image``): comments naming the inputs and placements, the entry
     line, then ``LLLL WWWW``."""
     comments = [f"sigma2 image linked from {' '.join(sources)}"]
@@ -183,7 +186,7 @@ class MapRow(NamedTuple):
     source: str
 
 
-def memory_map(modules: list[Module], image: Image) -> list[MapRow]:
+def memory_map(modules: list[Module], image: LinkedImage) -> list[MapRow]:
     """The map of a linked image, in address order (``sigma2 link --map``)."""
     rows = []
     for m in modules:
