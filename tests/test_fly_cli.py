@@ -259,3 +259,17 @@ def test_the_progress_threshold_is_the_harness_constant(monkeypatch):
     assert result.stderr.startswith("flying")
     assert harness.shows_progress(11, True) and not harness.shows_progress(10, True)
     assert harness.shows_progress(harness.REFERENCE_CHUNK_FRAMES + 1, False)
+
+
+def test_a_cold_flight_cache_prints_no_jsbsim_banner_under_clirunner(tmp_path, monkeypatch):
+    """Defect: with an empty KSS747_CACHE, JSBSim's start-up banner ("JSBSim Flight Dynamics
+    Model ...") came before the summary in CliRunner's output: the module writes it through
+    sys.stdout, which is not fd 1 there, and aircraft.model._quiet silenced fd 1 only."""
+    monkeypatch.setenv("KSS747_CACHE", str(tmp_path))
+    assert list(tmp_path.iterdir()) == []
+    result = kss747("--scenario", "roll", "--seconds", "0.05")      # one frame, flown cold
+    assert result.exit_code == 0, result.output
+    assert result.stdout.startswith("kss747 fly: scenario roll (JSBSim B747")
+    assert "JSBSim Flight Dynamics Model" not in result.output and "startup" not in result.output
+    assert result.stderr == ""
+    assert [p.name.startswith("flown-") for p in tmp_path.iterdir()] == [True]   # it was cold

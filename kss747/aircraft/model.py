@@ -2,8 +2,8 @@
 
 ``jsbsim.FGFDMExec(None)`` reads the model from the ``jsbsim`` package's own data
 (``aircraft/B747/B747.xml``); nothing reaches the network. The start-up banner is printed by the
-C++ library on the process's stdout file descriptor even at debug level 0, so ``_quiet`` points
-fd 1 at ``/dev/null`` around construction and model loading.
+C++ library on the process's stdout (file descriptor 1, and through ``sys.stdout``) even at debug
+level 0, so ``_quiet`` points both at ``/dev/null`` around construction and model loading.
 
 A ``Raw`` record holds one row per 1/120 s model step; row 0 is the trimmed initial state, row
 i is the state after i steps (time i/120 s). Units are SI (m, m/s, m/s^2, rad, rad/s, rad/s^2)
@@ -86,14 +86,17 @@ class AircraftError(Kss747Error):
 
 @contextlib.contextmanager
 def _quiet() -> Iterator[None]:
-    """Point file descriptor 1 (the C library's stdout) at /dev/null for the block: JSBSim
-    prints its banner and trim reports there whatever the debug level."""
+    """Silence JSBSim's banner and trim reports, printed whatever the debug level, for the
+    block: file descriptor 1 (the C library's stdout) points at /dev/null, and so does
+    ``sys.stdout`` (the module writes its C++ stream through it: under click's CliRunner, or
+    any ``sys.stdout`` that is not fd 1, the banner reached the captured output)."""
     sys.stdout.flush()
     saved = os.dup(1)
     null = os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(null, 1)
-        yield
+        with open(os.devnull, "w") as sink, contextlib.redirect_stdout(sink):
+            os.dup2(null, 1)
+            yield
     finally:
         os.dup2(saved, 1)
         os.close(saved)
