@@ -162,8 +162,9 @@ class Motion:
 
 
 def fine_times(seconds: float) -> np.ndarray:
-    """The fine grid of a run: ``OVERSAMPLE`` steps per frame, frame k at index k*OVERSAMPLE."""
-    n = len(frame_times(seconds)) * OVERSAMPLE
+    """The fine grid of a run of ``seconds`` (``check_seconds``): ``OVERSAMPLE`` steps per
+    frame, frame k at index k*OVERSAMPLE."""
+    n = len(frame_times(check_seconds(seconds))) * OVERSAMPLE
     return np.arange(n) * (FRAME_S / OVERSAMPLE)
 
 
@@ -627,8 +628,9 @@ def read_history(path: str) -> History:
 
 
 def first_frames(history: History, seconds: float) -> History:
-    """The first ``seconds`` of a history; ``ScenarioError`` if it is shorter."""
-    n = len(frame_times(seconds))
+    """The first ``seconds`` (``check_seconds``) of a history; ``ScenarioError`` if it is
+    shorter."""
+    n = len(frame_times(check_seconds(seconds)))
     if n > history.frames:
         raise ScenarioError(f"{history.meta.get('scenario', 'scenario')}: has {history.frames} "
                             f"frames ({history.frames * FRAME_S:g} s), {n} asked for")

@@ -277,3 +277,13 @@ def test_a_duration_must_be_whole_frames(seconds, nearest):
         S.check_seconds(seconds)
     for whole in (60.0, 0.15, 0.1 + 0.2, 3600, 0.05):
         assert S.check_seconds(whole) == whole
+
+
+def test_every_scenario_history_refuses_a_part_frame(tmp_path):
+    """The same defect one level down: Scenario.history(0.07) of a kinematic scenario (and of a
+    file's first_frames) rounded to one frame; each checks the duration itself."""
+    path = _write_csv(tmp_path / "s.csv", S.rest(1.0))
+    for scenario in [*S.KINEMATIC.values(), catalog.get(str(path))]:
+        with pytest.raises(S.ScenarioError, match="not a whole number of 50 ms frames"):
+            scenario.history(0.07)
+        assert scenario.history(0.15).frames == 3
