@@ -237,9 +237,8 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
 
     from kss747 import harness
     from kss747 import timing_report as tr
-    from sigma2.timing import DEFAULT_TIMING
-
     from kss747.scenarios import check_seconds
+    from sigma2.timing import DEFAULT_TIMING
 
     check_seconds(seconds)
     say = _stdout_guard(listing=listing_path)

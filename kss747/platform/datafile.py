@@ -69,8 +69,11 @@ def read_json(path: str | Path | None, packaged: str, what: str) -> tuple[Any, s
     it by; an unreadable, oversized or invalid file raises GeometryError naming it."""
     where = f"kss747/data/{packaged}" if path is None else checks.path(path, what)
     try:
-        text = (resources.files("kss747").joinpath("data", packaged).read_text("utf-8")
-                if path is None else read_text(where, DATA_LIMIT, what))
+        if path is None:                      # (the package's own file: read the same way)
+            with resources.as_file(resources.files("kss747").joinpath("data", packaged)) as f:
+                text = read_text(str(f), DATA_LIMIT, what)
+        else:
+            text = read_text(where, DATA_LIMIT, what)
     except SourceError as exc:
         raise GeometryError(str(exc)) from None
     try:
