@@ -93,10 +93,11 @@ def run_frames(machine: MachineState, start: int, end: int, input_addresses, inp
 
 def _fly_fast(m, start, end, inputs, words, records, recorded, slot_of, counts, budget,
               check) -> None:
-    from sigma2 import fast      # numba is imported only for a fast flight
+    from sigma2 import fast, translate      # numba is imported only for a fast flight
+    run = translate.run if translate.translates(m, len(words)) else fast.run
     frame, executed = 0, -1
     while True:
-        status, frame, executed = fast.run(
+        status, frame, executed = run(
             m, start=start, until=end, budget=budget, frame=frame, executed=executed,
             input_addresses=inputs, input_words=words, record_addresses=records,
             recorded=recorded, slot_of=slot_of, frame_counts=counts)

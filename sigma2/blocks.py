@@ -1,0 +1,140 @@
+"""Basic blocks of the code in a memory: what the translator (``translate.py``) compiles.
+
+From the frame's start address, ``discover`` follows the code the way the machine can run it
+(fall-through, branch targets, static jump targets, the word a jump through a static pointer
+finds there now, and the word after every jump, where a call returns) and cuts it into basic
+blocks. A block is a run of consecutive addresses that:
+
+- starts at a leader (the start, the frame's end address, a target, a word after a jump, the
+  first word of an address range, the word after an instruction the compiled loop hands back);
+- lies in one address range (``slot_of``), so that its counts go to one range;
+- ends at a jump, a branch or a ``COPY`` into P;
+- holds no instruction the compiled loop hands back to Python (``fast.H_ESCAPE``).
+
+Everything here is decided by ``fast._decode``'s entry of each word, so blocks and the
+interpreter always agree on what a word is. Discovery only decides what is worth compiling:
+the walk stops at two words in a row that the loop hands back (data, most likely), and code
+it misses still runs, interpreted.
+"""
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from numba import njit
+
+from sigma2 import alu, fast, isa
+
+MEMORY = isa.MEMORY_WORDS
+_KINDS, _CYCLES = fast.TABLES[0], fast.TABLES[1]
+
+
+class Decoded(NamedTuple):
+    """A word as the compiled loop decodes it (``fast._decode``)."""
+
+    word: int
+    handler: int      # fast.H_* or the class op
+    amode: int        # fast.AM_*
+    field: int        # the static address (AM_STATIC), the X2 displacement (AM_BASED)
+    cost: int         # memory cycles
+
+
+@njit(cache=True)
+def _entries(mem, kinds, cycles):
+    """``fast._decode``'s entry of every word of a 64K memory."""
+    out = np.empty(mem.shape[0], dtype=np.int64)
+    for q in range(mem.shape[0]):
+        w = np.int64(mem[q])
+        out[q] = fast._decode(q, w, mem.shape[0], kinds[w >> 12], cycles[w >> 12])
+    return out
+
+
+class Code:
+    """The words of a 64K memory as the compiled loop decodes them."""
+
+    def __init__(self, mem: np.ndarray):
+        self.mem = mem
+        self.entries = _entries(mem, _KINDS, _CYCLES)
+
+    def __getitem__(self, q: int) -> Decoded:
+        entry = int(self.entries[q])
+        return Decoded(entry & isa.WORD_MASK, (entry >> fast.HANDLER_SHIFT) & 31,
+                       (entry >> fast.AMODE_SHIFT) & 3,
+                       (entry >> fast.FIELD_SHIFT) & isa.WORD_MASK,
+                       (entry >> fast.COST_SHIFT) & 15)
+
+
+def transfers(d: Decoded) -> bool:
+    """A jump, a branch or a COPY into P: P is not P + 1 after it."""
+    if d.handler in (isa.OP_B, isa.OP_BC):
+        return True
+    return d.handler in (isa.OP_COPY, fast.H_RCPY) and (d.word >> 4) & 7 == isa.P
+
+
+def stores(d: Decoded) -> bool:
+    """STA or IM: the instruction writes memory."""
+    return d.handler in (isa.OP_STA, isa.OP_IM)
+
+
+def static_target(d: Decoded) -> int | None:
+    """Where a jump with a static address goes (None: computed at run time)."""
+    if d.handler == isa.OP_B and d.amode == fast.AM_STATIC:
+        return d.field
+    return None
+
+
+def _targets(code: Code, q: int, d: Decoded) -> tuple[int, ...]:
+    """Where the code may go on after the transfer at ``q``: a branch's or static jump's
+    target, the word a jump through a static pointer finds there now (a guess: a computed jump
+    looks its block up at run time), and ``q + 1`` (where a call returns)."""
+    after = (q + 1,) if q + 1 < MEMORY else ()
+    if d.handler == isa.OP_BC:
+        return (d.field,) + after
+    target = static_target(d)
+    if target is not None:
+        return (target,) + after
+    w = d.word
+    if d.handler == isa.OP_B and not w & isa.MODE_X and (w & isa.MODE_R or not w & isa.MODE_S):
+        return (int(code.mem[alu.direct_base(w, q, 0)]),) + after
+    return after
+
+
+def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[list[int]]:
+    """The basic blocks (lists of consecutive addresses) of the code reachable from ``start``;
+    ``until`` is the frame's end address (always a leader)."""
+    leaders = {start, until}
+    reach: dict[int, Decoded] = {}
+    work = [start]
+    while work:
+        q = work.pop()
+        while q not in reach and q < MEMORY:
+            d = reach[q] = code[q]
+            if d.handler == fast.H_ESCAPE:
+                if q > 0 and reach.get(q - 1, d).handler == fast.H_ESCAPE:
+                    break               # two in a row: data, most likely (zeroed memory)
+                leaders.add(q + 1)
+            elif transfers(d):
+                targets = _targets(code, q, d)
+                leaders.update(targets)
+                work.extend(targets)
+                break
+            if q + 1 < MEMORY and slot_of[q + 1] != slot_of[q]:
+                leaders.add(q + 1)
+            q += 1
+    blocks: list[list[int]] = []
+    block: list[int] = []
+    for q in sorted(reach):
+        d = reach[q]
+        if block and (q in leaders or q != block[-1] + 1):
+            blocks.append(block)
+            block = []
+        if d.handler == fast.H_ESCAPE:
+            continue
+        block.append(q)
+        if transfers(d):
+            blocks.append(block)
+            block = []
+    if block:
+        blocks.append(block)
+    return blocks

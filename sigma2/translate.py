@@ -1,0 +1,298 @@
+"""The block translator: a flight of frames as native code, exactly as the interpreters run it.
+
+``frames.run_frames(fast=True)`` comes here for a flight of at least ``MIN_FRAMES`` frames on
+a 64K machine without a profile (everything else runs in ``fast.run``). The code reachable
+from the frame's start is cut into basic blocks (``blocks.discover``), written out as LLVM IR
+(``codegen.generate``) and compiled by LLVM (llvmlite, which numba is built on) into one
+function; its object code is kept on disk under ``cache_directory()``, named by the hash of
+the IR, the host CPU and llvmlite's version, so the next flight of the same code loads it at
+once. A compiled numba loop (``_fly``, the frame loop of ``fast._run``) calls that function for
+runs of blocks and interprets everything else.
+
+Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
+- a block runs only while each of its words still holds what it was translated from
+  (``valid``): rechecked on entry to the compiled call (Python may have changed memory), after
+  each frame's input words if one of them is a word of the code, after each instruction the
+  interpreter runs that stores or starts a frame, and after a translated store that hits a
+  word of the code (the native code leaves right after such a store);
+- a block runs only if it fits in the frame's budget and the call's slice; what does not (no
+  block at P, a stale block, the budget's last instructions, an instruction handed back to
+  Python) runs one instruction at a time in ``fast._run``.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+from pathlib import Path
+
+import llvmlite
+import llvmlite.binding as llvm
+import numpy as np
+from llvmlite import ir
+from numba import njit
+from numba.core import types
+from numba.extending import intrinsic
+
+from sigma2 import blocks, codegen, fast, isa
+from sigma2.state import N_COUNTERS, MachineState
+
+MIN_FRAMES = 200
+"""Flights shorter than this run in ``fast.run``: translating (about a second for the KSS
+code, once per code: the object code is cached) would cost more than it saves."""
+MEMORY = blocks.MEMORY
+ST_P, ST_EXECUTED, ST_LIMIT, ST_ROW = 0, codegen.EXECUTED, codegen.LIMIT, codegen.ROW
+ST_REGISTERS = (isa.P, isa.L, isa.T, isa.X1, isa.X2, isa.E, isa.A)
+"""``state[0..6]``: these machine registers (``codegen.STATE`` order); ``state[7..8]``: OV, C."""
+
+
+def cache_directory() -> Path:
+    """Where compiled translations are kept: ``$SIGMA2_TRANSLATE_DIR``, else
+    ``$XDG_CACHE_HOME/sigma2/translated`` (``~/.cache`` without it)."""
+    if os.environ.get("SIGMA2_TRANSLATE_DIR"):
+        return Path(os.environ["SIGMA2_TRANSLATE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "sigma2" / "translated"
+
+
+# ------------------------------------------------------------------ LLVM
+_TARGET: list = []
+
+
+def _target_machine():
+    if not _TARGET:
+        llvm.initialize_native_target()
+        llvm.initialize_native_asmprinter()
+        target = llvm.Target.from_default_triple()
+        _TARGET.append(target.create_target_machine(
+            cpu=llvm.get_host_cpu_name(), features=llvm.get_host_cpu_features().flatten(),
+            opt=3, codemodel="jitdefault"))
+    return _TARGET[0]
+
+
+SOURCES = tuple(Path(module.__file__) for module in (blocks, codegen, fast, isa))
+"""The files whose contents decide the translation of a code (stamped into its cache key)."""
+
+
+def _stamp(key: bytes, tm) -> str:
+    """The disk-cache name of a translation: its inputs, the translator's sources, llvmlite's
+    version and the host CPU it is compiled for."""
+    stamp = hashlib.sha256(key)
+    for path in SOURCES:
+        stamp.update(path.read_bytes())
+    for part in (llvmlite.__version__, llvm.get_host_cpu_name(),
+                 llvm.get_host_cpu_features().flatten(), tm.triple):
+        stamp.update(part.encode())
+    return stamp.hexdigest()[:32]
+
+
+def _object_code(key: bytes, ir_text, tm) -> bytes:
+    """The optimised object code of the IR ``ir_text()``, from the disk cache or compiled
+    (and written there atomically)."""
+    path = cache_directory() / f"blocks-{_stamp(key, tm)}.o"
+    try:
+        return path.read_bytes()
+    except OSError:
+        pass
+    module = llvm.parse_assembly(ir_text())
+    module.triple, module.data_layout = tm.triple, str(tm.target_data)
+    module.verify()
+    builder = llvm.create_pass_builder(tm, llvm.create_pipeline_tuning_options(speed_level=2))
+    builder.getModulePassManager().run(module, builder)
+    code = tm.emit_object(module)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(f".{os.getpid()}.tmp")
+        partial.write_bytes(code)
+        os.replace(partial, path)
+    except OSError:                     # a read-only cache: compile every time
+        pass
+    return code
+
+
+def _load(code: bytes, n_functions: int, tm):
+    """An execution engine holding ``code``; (engine, addresses of its functions)."""
+    engine = llvm.create_mcjit_compiler(llvm.parse_assembly(""), tm)
+    engine.add_object_file(llvm.ObjectFileRef.from_data(code))
+    engine.finalize_object()
+    return engine, np.array([engine.get_function_address(f"{codegen.FUNCTION}_{r}")
+                             for r in range(n_functions)], dtype=np.int64)
+
+
+# ------------------------------------------------------------------ one translation
+class Translation:
+    """The compiled blocks of one code and the tables that keep them exact."""
+
+    def __init__(self, code: blocks.Code, runs: list[list[int]], key: bytes, until: int,
+                 slot_of: np.ndarray):
+        self.blocks = runs
+        tm = _target_machine()
+        ir_text = lambda: codegen.generate(code, runs, until, slot_of)  # noqa: E731
+        regions = codegen.regions(runs)
+        self.engine, self.functions = _load(_object_code(key, ir_text, tm), len(regions), tm)
+        self.region_of = np.full(MEMORY, -1, dtype=np.int32)
+        for r, numbers in enumerate(regions):
+            self.region_of[[runs[n][0] for n in numbers]] = r
+        self.first = np.array([b[0] for b in runs], dtype=np.int64)
+        self.length = np.array([len(b) for b in runs], dtype=np.int64)
+        self.offset = np.concatenate([[0], np.cumsum(self.length)[:-1]]).astype(np.int64)
+        addresses = np.array([q for b in runs for q in b], dtype=np.int64)
+        self.words = np.ascontiguousarray(code.mem[addresses], dtype=np.uint16)
+        self.block_at = np.full(MEMORY, -1, dtype=np.int32)
+        for number, block in enumerate(runs):
+            self.block_at[block] = number
+        self.valid = np.zeros(max(len(runs), 1), dtype=np.int8)
+
+
+_TRANSLATIONS: dict[bytes, Translation] = {}
+
+
+def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
+                n_slots: int) -> Translation:
+    """The translation of the code in ``mem`` from ``start``, kept per code (its blocks and
+    their words), end address and ranges: a sweep that patches only data flies one."""
+    code = blocks.Code(mem)
+    runs = blocks.discover(code, start, until, slot_of)
+    addresses = np.array([q for b in runs for q in b], dtype=np.int64)
+    starts = np.array([b[0] for b in runs], dtype=np.int64)
+    key = b"".join((np.array([until, n_slots], dtype=np.int64).tobytes(), starts.tobytes(),
+                    addresses.tobytes(), mem[addresses].tobytes(), slot_of[addresses].tobytes()))
+    key = hashlib.sha256(key).digest()
+    if key not in _TRANSLATIONS:
+        _TRANSLATIONS[key] = Translation(code, runs, key, until, slot_of)
+    return _TRANSLATIONS[key]
+
+
+# ------------------------------------------------------------------ the compiled driver
+@intrinsic
+def _call_blocks(typingctx, address, state, mem, frame_counts, total, valid, block_at):
+    """Call the ``run_blocks_R`` (``codegen.SIGNATURE``) at ``address`` with these arrays'
+    data."""
+
+    def emit(context, builder, signature, args):
+        kind = codegen.SIGNATURE
+        pointers = [builder.bitcast(context.make_array(t)(context, builder, v).data, p)
+                    for t, v, p in zip(signature.args[1:], args[1:], kind.args)]
+        return builder.call(builder.inttoptr(args[0], kind.as_pointer()), pointers)
+
+    return types.int64(address, state, mem, frame_counts, total, valid, block_at), emit
+
+
+@njit(cache=True)
+def _recheck(mem, first, length, offset, words, valid, b):
+    """valid[b] := every word of block b still holds what it was translated from."""
+    ok = 1
+    for i in range(length[b]):
+        if mem[first[b] + i] != words[offset[b] + i]:
+            ok = 0
+            break
+    valid[b] = ok
+
+
+@njit(cache=True)
+def _recheck_all(mem, first, length, offset, words, valid):
+    for b in range(first.shape[0]):
+        _recheck(mem, first, length, offset, words, valid, b)
+
+
+@njit(cache=True)
+def _stale(addresses, block_at, valid):
+    """Mark the blocks holding these (just written) addresses stale."""
+    for j in range(addresses.shape[0]):
+        b = block_at[addresses[j]]
+        if b >= 0:
+            valid[b] = 0
+
+
+_INTERPRET = fast.LOOPS[0]
+
+
+@njit(cache=True)
+def _fly(functions, mem, regs, flags, counts, slot_of, frame_counts, input_addresses,
+         input_words, record_addresses, recorded, start, until, budget, frame, executed,
+         slice_size, cache, first, length, offset, words, valid, block_at, region_of,
+         kinds, cycles, br_inc, br_pred, sh_double, sh_left, sh_circular):
+    """``fast._run`` for a flight (arguments and result as there), through the compiled
+    ``functions`` (their addresses; the tables: ``Translation``): what they leave at a word
+    where no block starts, or at a block they refuse (stale, or past the limit), runs in the
+    interpreter, one instruction at a time."""
+    state = np.zeros(codegen.STATE_WORDS, dtype=np.int64)
+    total = np.zeros(N_COUNTERS, dtype=np.int64)
+    stride = frame_counts.shape[1] * frame_counts.shape[2]
+    left = np.int64(slice_size)
+    status = fast.STATUS_DONE
+    _recheck_all(mem, first, length, offset, words, valid)
+    while frame < input_words.shape[0]:
+        if executed < 0:
+            for j in range(input_addresses.shape[0]):
+                mem[input_addresses[j]] = input_words[frame, j]
+            _stale(input_addresses, block_at, valid)
+            if start >= 0:
+                regs[isa.P] = start
+            executed = 0
+        elif executed > 0 and regs[isa.P] == until:
+            for j in range(record_addresses.shape[0]):
+                recorded[frame, j] = mem[record_addresses[j]]
+            frame += 1
+            executed = -1
+            continue
+        if left <= 0:
+            status = fast.STATUS_SLICE
+            break
+        p = regs[isa.P]
+        region = region_of[p]
+        if region >= 0:                         # a block starts at P: run from there
+            if valid[block_at[p]] == 0:
+                _recheck(mem, first, length, offset, words, valid, block_at[p])
+            limit = executed + left if budget < 0 or budget - executed > left else budget
+            for k in range(7):
+                state[k] = regs[ST_REGISTERS[k]]
+            state[7], state[8] = flags[0], flags[1]
+            state[ST_EXECUTED], state[ST_LIMIT], state[ST_ROW] = executed, limit, frame * stride
+            outcome = _call_blocks(functions[region], state, mem, frame_counts, total, valid,
+                                   block_at)
+            for k in range(7):
+                regs[ST_REGISTERS[k]] = state[k]
+            flags[0], flags[1] = state[7], state[8]
+            moved = state[ST_EXECUTED] - executed
+            left -= moved
+            executed = state[ST_EXECUTED]
+            if outcome != codegen.NO_BLOCK or moved:
+                continue
+        # one instruction in the interpreter (which also ends the frame if P reaches until)
+        op = mem[regs[isa.P]] >> 12
+        before = frame
+        status, frame, executed = _INTERPRET(
+            mem, regs, flags, counts, fast.NO_PROFILE, slot_of, frame_counts, True,
+            input_addresses, input_words, record_addresses, recorded, start, until, budget,
+            frame, executed, 1, cache, kinds, cycles, br_inc, br_pred, sh_double, sh_left,
+            sh_circular)
+        if op == isa.OP_STA or op == isa.OP_IM:
+            _recheck_all(mem, first, length, offset, words, valid)
+        if frame != before:
+            _stale(input_addresses, block_at, valid)
+        left -= 1
+        if status != fast.STATUS_SLICE:
+            break
+        status = fast.STATUS_DONE
+    for k in range(N_COUNTERS):
+        counts[0, k] += total[k]
+    return status, frame, executed
+
+
+def translates(m: MachineState, frames: int) -> bool:
+    """Whether a flight of ``frames`` frames on ``m`` runs translated."""
+    return frames >= MIN_FRAMES and m.profile is None and m.memory_words == MEMORY
+
+
+def run(m: MachineState, *, start: int, until: int, budget: int, frame: int, executed: int,
+        input_addresses: np.ndarray, input_words: np.ndarray, record_addresses: np.ndarray,
+        recorded: np.ndarray, slot_of: np.ndarray, frame_counts: np.ndarray,
+        slice_size: int | None = None) -> tuple[int, int, int]:
+    """As ``fast.run`` for a flight of frames (``frames.run_frames``) on a 64K machine without
+    a profile, through the blocks of the code at ``start``."""
+    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1])
+    return _fly(tr.functions, m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS), slot_of,
+                frame_counts, input_addresses, input_words, record_addresses, recorded, start,
+                until, budget, frame, executed, fast.SLICE if slice_size is None else slice_size,
+                fast.decode_cache(m.memory_words), tr.first, tr.length, tr.offset, tr.words,
+                tr.valid, tr.block_at, tr.region_of, *fast.TABLES)

@@ -1,0 +1,282 @@
+"""The block translator (``sigma2.translate``, ``blocks.py``, ``codegen.py``; issue 13 point 3:
+"without changing a single result"): translated flights leave the machine exactly as the
+interpreters do - random frame programs with inputs, handlers, faults and budgets that end
+inside a block, every instruction's arithmetic over many operands, self-modifying code,
+slices that end mid-flight, and the KSS flights themselves."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sigma2 import Machine, blocks, fast, isa, translate
+from sigma2.frames import run_frames
+from test_frames import CODE, DATA, fly, machine_with, page0, words_strategy
+
+OUT = 0x8000            # the operations program's results (X2-based stores)
+BASES = 0xA0            # page-zero cells holding X2 bases OUT, OUT + 256, ...
+SCRATCH = 0x9F
+RCPY = isa.COPY_CODE_BY_NAME["RCPY"]
+SHIFT_COUNTS = (0, 1, 2, 7, 15, 16, 17, 30, 31)
+"""Fixed counts at the edges of 16 and 32 bits (indexed shifts reach all 32 at random)."""
+
+
+@pytest.fixture(autouse=True)
+def translated(tmp_path, monkeypatch):
+    """Every flight of these tests runs translated (however short), compiled into tmp_path."""
+    monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
+    monkeypatch.setattr(translate, "MIN_FRAMES", 0)
+
+
+def flown(program, how, inputs, words, records, ranges, budget, setup=None):
+    log = []
+    m = machine_with(program, log)
+    if setup:
+        setup(m)
+    if how == "translated":
+        assert translate.translates(m, len(words))
+        how = "fast"
+    error, recorded, counts = fly(m, how, CODE + len(program), inputs, words, records, ranges,
+                                  budget)
+    return error, recorded, counts, log, m.snapshot()
+
+
+def interpreted(monkeypatch, *args):
+    """The same flight on the compiled interpreter (``fast.run``)."""
+    with monkeypatch.context() as patch:
+        patch.setattr(translate, "MIN_FRAMES", 10**9)
+        return flown(*args)
+
+
+def assert_same(ours, theirs):
+    assert ours[0] == theirs[0] and ours[3] == theirs[3] and ours[4] == theirs[4]
+    if theirs[0] is None:
+        np.testing.assert_array_equal(ours[1], theirs[1])
+        if theirs[2] is not None:
+            np.testing.assert_array_equal(ours[2], theirs[2])
+
+
+@settings(max_examples=60, deadline=None)
+@given(program=st.lists(words_strategy(), min_size=1, max_size=24),
+       frames=st.integers(1, 8), seed=st.integers(0, 2**32 - 1),
+       n_inputs=st.integers(0, 4), budget=st.one_of(st.just(300), st.integers(1, 300)))
+def test_translated_agrees_with_the_reference(program, frames, seed, n_inputs, budget):
+    """Memory, registers, indicators, counters, recordings, per-range counts, handler calls
+    and errors all identical to ``fast=False`` (the reference, ``cpu.py``)."""
+    rng = np.random.default_rng(seed)
+    inputs = rng.choice(np.arange(DATA, DATA + 16), n_inputs, replace=False)
+    words = rng.integers(0, 0x10000, (frames, n_inputs), dtype=np.uint16)
+    records = np.arange(DATA, DATA + 4)
+    ranges = {"head": (CODE, CODE + 2)}
+    assert_same(flown(program, "translated", inputs, words, records, ranges, budget),
+                flown(program, "reference", inputs, words, records, ranges, budget))
+
+
+class Program:
+    """A frame program that stores every result it computes to its own cell (X2-based, from
+    OUT on), so that each frame's recording holds them all."""
+
+    def __init__(self):
+        self.words: list[int] = []
+        self.cells = 0
+
+    def __iadd__(self, words):
+        self.words += list(words)
+        return self
+
+    def cell(self) -> int:
+        """The X2 displacement of a new result cell (X2 is re-based every 256 cells; A is
+        kept)."""
+        if self.cells % 256 == 0:
+            self += [page0(isa.OP_STA, SCRATCH), page0(isa.OP_LDA, BASES + self.cells // 256),
+                     isa.copy_word(RCPY, isa.X2, isa.A), page0(isa.OP_LDA, SCRATCH)]
+        self.cells += 1
+        return (self.cells - 1) % 256
+
+    def store(self, register: int = isa.A) -> None:
+        """Store a register (through A, which is then reloaded from DATA)."""
+        if register != isa.A:
+            self += [isa.copy_word(RCPY, isa.A, register)]
+        self += [isa.memory_word(isa.OP_STA, self.cell(), based=True)]
+
+    def indicators(self) -> None:
+        """Count C = 1 and OV = 1 in two cells (C first: IM sets C, and OV only on a wrap)."""
+        for branch in ("BNC", "BNO"):
+            self += [isa.branch_word(branch, 2),
+                     isa.memory_word(isa.OP_IM, self.cell(), based=True)]
+
+    def load(self, a=DATA, e=DATA + 1, x1=DATA + 2, t=DATA + 3, lr=DATA + 4) -> None:
+        """E, X1, T, L and A from the input cells."""
+        for register, cell in ((isa.E, e), (isa.T, t), (isa.L, lr)):
+            self += [page0(isa.OP_LDA, cell), isa.copy_word(RCPY, register, isa.A)]
+        self += [page0(isa.OP_LDX, x1), page0(isa.OP_LDA, a)]
+
+
+def operations_program() -> Program:
+    """Every shift type at the edge counts and indexed by X1 / X2 / both (random counts),
+    every memory-reference operation, every branch condition and all 32 COPY codes over
+    several register pairs."""
+    prog = Program()
+    for kind in isa.SHIFTS:
+        for count in SHIFT_COUNTS:
+            prog.load()
+            prog += [isa.RESET_OV_WORD, isa.shift_word(kind.mnemonic, count)]
+            prog.store()
+            prog.store(isa.E)
+            prog.indicators()
+        for x, b in ((True, False), (False, True), (True, True)):
+            prog.load()
+            prog += [isa.shift_word(kind.mnemonic, 5, x=x, b=b)]
+            prog.store()
+            prog.store(isa.E)
+            prog.indicators()
+    for op in (isa.OP_LDA, isa.OP_AND, isa.OP_ADD, isa.OP_SUB, isa.OP_LDX, isa.OP_CP,
+               isa.OP_MUL, isa.OP_DIV, isa.OP_IM):
+        for operand in range(DATA + 5, DATA + 9):
+            prog.load()
+            prog += [isa.RESET_OV_WORD, page0(op, operand)]
+            for register in (isa.A, isa.E, isa.X1):
+                prog.store(register)
+            prog.indicators()
+    for branch in isa.BRANCHES:
+        for a in (DATA, DATA + 9):
+            prog.load(a=a)
+            prog += [isa.branch_word(branch.mnemonic, 2),
+                     isa.memory_word(isa.OP_IM, prog.cell(), based=True)]
+            prog.store(isa.X1)
+    pairs = ((isa.A, isa.E), (isa.E, isa.A), (isa.T, 0), (isa.L, isa.P), (isa.X1, isa.L))
+    for code in range(32):
+        for dst, src in pairs:
+            for complement in (0, 1):
+                prog.load()
+                prog += [isa.copy_word(code, dst, src, complement)]
+                prog.store(dst)
+                prog.indicators()
+    return prog
+
+
+def test_every_operation_agrees_with_the_interpreter(monkeypatch):
+    """``codegen.py`` writes ``alu.py``'s kernels out as IR with each word's fields folded in:
+    each kernel, for every shift type and COPY code, over 300 frames of random operands
+    (special values included), gives the interpreter's results and indicators."""
+    prog = operations_program()
+    rng = np.random.default_rng(1975)
+    special = np.array([0, 1, 0x7FFF, 0x8000, 0x8001, 0xFFFF, 2, 0x4000], dtype=np.uint16)
+    words = rng.integers(0, 0x10000, (300, 10), dtype=np.uint16)
+    words[:64] = special[rng.integers(0, len(special), (64, 10))]
+    inputs = np.arange(DATA, DATA + 10)
+    records = np.arange(OUT, OUT + prog.cells)
+    pages = prog.cells // 256 + 1
+
+    def bases(m):
+        m.mem[BASES:BASES + pages] = OUT + 256 * np.arange(pages)
+
+    flight = (prog.words, inputs, words, records, None, 100_000, bases)
+    ours = flown(flight[0], "translated", *flight[1:])
+    theirs = interpreted(monkeypatch, flight[0], "fast", *flight[1:])
+    assert ours[0] is None
+    assert_same(ours, theirs)
+
+
+def test_the_kss_flight_is_the_interpreters():
+    """A KSS flight (aileron-step, 30 s): every frame's words, counts per range and the final
+    memory as on the compiled interpreter; the translation ran it with no instruction
+    interpreted (its blocks hold the whole frame)."""
+    from kss747 import harness
+    flights = []
+    for minimum in (0, 10**9):
+        translate.MIN_FRAMES = minimum
+        flights.append(harness.fly("aileron-step", 30.0))
+    ours, theirs = flights
+    np.testing.assert_array_equal(ours.counts, theirs.counts)
+    np.testing.assert_array_equal(ours.memory, theirs.memory)
+    for name in theirs.words:
+        np.testing.assert_array_equal(ours.words[name], theirs.words[name])
+
+
+def test_a_store_into_its_own_block_is_seen(monkeypatch):
+    """Self-modifying code (ISA.md 5: each word is fetched when executed): a block that
+    overwrites its own next word executes the new word, on every frame, as the reference."""
+    program = [page0(isa.OP_LDA, DATA), isa.memory_word(isa.OP_STA, 2, relative=True),
+               isa.RESET_OV_WORD, page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 2)]
+    inputs = np.array([DATA])
+    words = np.array([[page0(isa.OP_LDA, DATA + 3)], [page0(isa.OP_SUB, DATA + 1)],
+                      [isa.shift_word("SALS", 1)], [isa.RESET_OV_WORD]], dtype=np.uint16)
+    ours = flown(program, "translated", inputs, words, [DATA + 2], None, 100)
+    assert ours[0] is None
+    assert_same(ours, flown(program, "reference", inputs, words, [DATA + 2], None, 100))
+
+
+def test_a_store_into_another_block_and_an_input_into_code(monkeypatch):
+    """A computed store (X1-indexed) into a later block's word, and an input word written into
+    the code before each frame: the changed blocks run their new words."""
+    target = CODE + 6
+    program = [page0(isa.OP_LDX, DATA + 1), page0(isa.OP_LDA, DATA),
+               isa.memory_word(isa.OP_STA, 0, indexed=True), isa.branch_word("BNO", 2),
+               isa.RESET_OV_WORD, page0(isa.OP_LDA, DATA + 2), page0(isa.OP_ADD, DATA + 3),
+               page0(isa.OP_STA, DATA + 4)]
+    inputs = np.array([DATA, DATA + 1, CODE + 5])
+    rows = [[page0(isa.OP_SUB, DATA + 3), target, page0(isa.OP_LDA, DATA + 3)],
+            [page0(isa.OP_ADD, DATA + 3), target, page0(isa.OP_LDA, DATA + 2)],
+            [page0(isa.OP_ADD, DATA + 3), DATA + 9, page0(isa.OP_LDA, DATA + 2)]] * 3
+    words = np.array(rows, dtype=np.uint16)
+    ours = flown(program, "translated", inputs, words, [DATA + 4, DATA + 9], None, 100)
+    assert ours[0] is None
+    assert_same(ours, flown(program, "reference", inputs, words, [DATA + 4, DATA + 9], None,
+                            100))
+
+
+def test_slices_end_mid_flight_and_resume_exactly():
+    """Slices of 7 instructions (Ctrl-C is checked between two) end inside blocks and frames
+    and leave the flight exactly as one call does."""
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), isa.shift_word("SALD", 2),
+               page0(isa.OP_MUL, DATA + 2), page0(isa.OP_STA, DATA + 3),
+               page0(isa.OP_IM, DATA + 4)]
+    words = np.arange(40, dtype=np.uint16).reshape(40, 1) * 977
+    results = []
+    for size in (7, None):
+        m = machine_with(program, [])
+        recorded = np.zeros((40, 1), dtype=np.uint16)
+        counts = np.zeros((40, 1, 5), dtype=np.int64)
+        frame, executed = 0, -1
+        while True:
+            status, frame, executed = translate.run(
+                m, start=CODE, until=CODE + 6, budget=100, frame=frame, executed=executed,
+                input_addresses=np.array([DATA]), input_words=words,
+                record_addresses=np.array([DATA + 3]), recorded=recorded,
+                slot_of=np.zeros(65536, dtype=np.int64), frame_counts=counts, slice_size=size)
+            if status != fast.STATUS_SLICE:
+                break
+        results.append((status, m.snapshot(), recorded, counts))
+    assert results[0][0] == results[1][0] == fast.STATUS_DONE
+    assert results[0][1] == results[1][1]
+    np.testing.assert_array_equal(results[0][2], results[1][2])
+    np.testing.assert_array_equal(results[0][3], results[1][3])
+
+
+def test_discovery_cuts_blocks_where_the_machine_can_enter():
+    """Blocks start at the start, the end address, branch targets, words after a jump and
+    range boundaries; they end at transfers; an escape word belongs to none."""
+    m = Machine()
+    program = [page0(isa.OP_LDA, DATA), isa.branch_word("BNO", 3), page0(isa.OP_ADD, DATA),
+               isa.direct_word("WD", 0x42), page0(isa.OP_STA, DATA), page0(isa.OP_LDA, DATA)]
+    m.load_words(CODE, program)
+    slot_of = np.zeros(65536, dtype=np.int64)
+    slot_of[CODE + 5:] = 1
+    runs = blocks.discover(blocks.Code(m.mem), CODE, CODE + 6, slot_of)
+    assert runs == [[CODE, CODE + 1], [CODE + 2], [CODE + 4], [CODE + 5]]
+
+
+def test_short_flights_and_profiles_stay_on_the_interpreter(monkeypatch):
+    """Translation is for long flights on 64K machines without a per-address profile."""
+    monkeypatch.setattr(translate, "MIN_FRAMES", 200)
+    m = Machine()
+    assert translate.translates(m, 200) and not translate.translates(m, 199)
+    m.enable_profile()
+    assert not translate.translates(m, 10_000)
+    assert not translate.translates(Machine(memory_words=4096), 10_000)
+    m = Machine()
+    m.load_words(CODE, [isa.RESET_OV_WORD])
+    run = run_frames(m, CODE, CODE + 1, [], np.zeros((3, 0), np.uint16), [])
+    assert run.frames == 3 and m.counts[0] == 3
