@@ -129,7 +129,7 @@ class _Function:
                 self.flag(overflow))
 
     def sticky_ov(self, overflow: ir.Value) -> None:
-        """OV := OV | overflow [A: sticky-ov]."""
+        """OV := OV | overflow (rule sticky-ov)."""
         self.set("ov", self.b.or_(self.get("ov"), overflow))
 
     def multiply(self, a: ir.Value, ew: ir.Value) -> tuple[ir.Value, ir.Value]:
@@ -155,7 +155,7 @@ class _Function:
                 b.select(failed, a, self.mask(quotient)), self.flag(failed))
 
     def compare(self, a: ir.Value, ew: ir.Value) -> tuple[ir.Value, ir.Value]:
-        """alu.compare: (C, OV) [A: cp-indicators]."""
+        """alu.compare: (C, OV) (rule cp-indicators)."""
         return (self.flag(self.b.icmp_signed("==", a, ew)),
                 self.flag(self.b.icmp_signed("<", self.signed(a), self.signed(ew))))
 
@@ -179,7 +179,7 @@ class _Function:
 
     def shift(self, e: ir.Value, a: ir.Value, count: ir.Value, kind: isa.ShiftType
               ) -> tuple[ir.Value, ir.Value, ir.Value]:
-        """alu.shift: (E, A, overflow) [A: shift-left-ov]; ``count`` 0..31."""
+        """alu.shift: (E, A, overflow) (rule shift-left-ov); ``count`` 0..31."""
         b = self.b
         width = 32 if kind.double else 16
         mask = _c((1 << width) - 1)
@@ -209,7 +209,7 @@ class _Function:
     def copy_combine(self, function: int, s: ir.Value, d: ir.Value, carry_in: ir.Value
                      ) -> tuple[ir.Value, ir.Value | None, ir.Value | None]:
         """alu.copy_combine for a constant function: (r, carry, overflow), the indicators
-        None where the function leaves them alone [A: copy-indicators]."""
+        None where the function leaves them alone (rule copy-indicators)."""
         if function == isa.COPY_ADD:
             return self.add16(d, s, carry_in)
         combine = {isa.COPY_AND: self.b.and_, isa.COPY_OR: self.b.or_,
@@ -413,7 +413,7 @@ class _Blocks:
 
     def _shift(self, d: blocks.Decoded, slot: int) -> None:
         f, b, w = self.f, self.f.b, d.word
-        if w & (isa.SHIFT_X | isa.SHIFT_B):     # alu.shift_count [A: shift-count-index]
+        if w & (isa.SHIFT_X | isa.SHIFT_B):     # alu.shift_count (rule shift-count-index)
             count = _c(w & isa.SHIFT_COUNT_MASK)
             if w & isa.SHIFT_X:
                 count = b.add(count, f.get("x1"))

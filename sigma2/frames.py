@@ -6,10 +6,12 @@ Everything else (the other registers, indicators, memory) carries over from fram
 Each instruction's counts (``state.Counter``) are also accounted to its frame and to the address
 range its address lies in, so that one run times every program of an image separately.
 
-``fast=True`` runs the whole flight in the compiled loop (``fast._run``), no Python per frame:
-it returns only every ``fast.SLICE`` instructions (so that Ctrl-C is seen, ``interrupts``) and
-for the instructions it does not execute (direct-control handlers, faults), which run here
-with ``cpu.step`` inside the same frame. ``fast=False`` is a plain loop over ``cpu.step``.
+``fast=True`` runs the whole flight in compiled code, no Python per frame: translated into
+native code (``translate.py``) for a flight of ``translate.MIN_FRAMES`` frames or more on a
+64K machine without a profile, else in the compiled interpreter (``fast._run``). Either returns
+only every ``fast.SLICE`` instructions (so that Ctrl-C is seen, ``interrupts``) and for the
+instructions it does not execute (direct-control handlers, faults), which run here with
+``cpu.step`` inside the same frame. ``fast=False`` is a plain loop over ``cpu.step``.
 Both leave the machine exactly as running the frames one by one with ``Machine.run`` would.
 A KeyboardInterrupt stops either at an instruction boundary (the partial results are lost).
 """

@@ -86,11 +86,14 @@ def _stamp(key: bytes, tm) -> str:
 
 
 def _object_code(key: bytes, ir_text, tm) -> bytes:
-    """The optimised object code of the IR ``ir_text()``, from the disk cache or compiled
-    (and written there atomically)."""
+    """The optimised object code of the IR ``ir_text()``: from the disk cache if a file there
+    holds it whole (its SHA-256 first: a truncated or corrupt file is compiled again), else
+    compiled and written there atomically (a cache that cannot be written is skipped)."""
     path = cache_directory() / f"blocks-{_stamp(key, tm)}.o"
     try:
-        return path.read_bytes()
+        kept = path.read_bytes()
+        if hashlib.sha256(kept[32:]).digest() == kept[:32]:
+            return kept[32:]
     except OSError:
         pass
     module = llvm.parse_assembly(ir_text())
@@ -102,9 +105,9 @@ def _object_code(key: bytes, ir_text, tm) -> bytes:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_suffix(f".{os.getpid()}.tmp")
-        partial.write_bytes(code)
+        partial.write_bytes(hashlib.sha256(code).digest() + code)
         os.replace(partial, path)
-    except OSError:                     # a read-only cache: compile every time
+    except OSError:
         pass
     return code
 

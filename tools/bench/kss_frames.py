@@ -16,7 +16,7 @@ import numpy as np
 
 from kss747 import harness
 from kss747 import variables as V
-from sigma2 import Machine
+from sigma2 import Machine, translate
 from sigma2.frames import run_frames
 
 SCENARIO = "aileron-step"
@@ -54,16 +54,23 @@ class FrameLoop:
                                dtype=np.int64)
         self.frames = len(self.words)
 
-    def run(self, frames: int | None = None) -> Timed:
-        """Fly the first ``frames`` frames (all by default) on a fresh machine."""
+    def run(self, frames: int | None = None, translated: bool = True) -> Timed:
+        """Fly the first ``frames`` frames (all by default) on a fresh machine: translated
+        (``sigma2.translate``, as ``fly`` does for flights of ``translate.MIN_FRAMES`` frames
+        or more) or on the compiled interpreter (``fast.run``)."""
         words = self.words[:frames]
         m = Machine()
         m.mem[:] = self.image.memory
-        wall, cpu = time.perf_counter(), time.thread_time()
-        run_frames(m, harness.FRAME_START, harness.FRAME_END, self.addresses, words,
-                   self.record, ranges=self.image.sections,
-                   budget_per_frame=harness.BUDGET_PER_FRAME, fast=True)
-        cpu, wall = time.thread_time() - cpu, time.perf_counter() - wall
+        minimum = translate.MIN_FRAMES
+        translate.MIN_FRAMES = 0 if translated else len(words) + 1
+        try:
+            wall, cpu = time.perf_counter(), time.thread_time()
+            run_frames(m, harness.FRAME_START, harness.FRAME_END, self.addresses, words,
+                       self.record, ranges=self.image.sections,
+                       budget_per_frame=harness.BUDGET_PER_FRAME, fast=True)
+            cpu, wall = time.thread_time() - cpu, time.perf_counter() - wall
+        finally:
+            translate.MIN_FRAMES = minimum
         return Timed(m.instructions, len(words), wall, cpu)
 
 

@@ -6,14 +6,16 @@ Flies the fixed kinematic scenario ``aileron-step`` (``kss_frames.SCENARIO``) fo
 of flight (20 frames per second) and prints, as medians of ``--repeats`` runs after a warm-up:
 
 - emulation: the frame loop alone (``run_frames`` exactly as ``fly`` calls it, the input
-  words prepared beforehand): emulated instructions/s (wall and thread CPU), frames/s and wall
-  time per flight-hour;
+  words prepared beforehand, translated by ``sigma2.translate``): emulated instructions/s
+  (wall and thread CPU), frames/s and wall time per flight-hour; and the same flight on the
+  compiled interpreter alone (``fast.run``), for comparison;
 - ``fly``: the same flight end to end through ``kss747.harness.fly`` (input history, encoding,
   emulation, conversion to SI, leg lengths, limit check) and its non-emulation part (``fly``
   minus the emulation median), in wall time and in this process's CPU time (which stays
   meaningful when other processes share the cores);
-- the first call of this process (numba's on-disk cache loaded, or compiled if stale) and, with
-  ``--compile``, a compilation from scratch in a subprocess with an empty numba cache.
+- the first call of this process (numba's on-disk cache loaded, or compiled if stale; the KSS
+  translation loaded from its disk cache, or compiled) and, with ``--compile``, compilations
+  from scratch in a subprocess with empty numba and translation caches.
 
 Not a test: the machines are shared and noisy, so quote medians measured in one run.
 """
@@ -33,16 +35,22 @@ from kss_frames import SCENARIO, FrameLoop, machine_description
 FLIGHT_HOUR_FRAMES = 72_000
 COMPILE_SNIPPET = ("import time; t = time.perf_counter(); from sigma2 import Machine; "
                    "m = Machine(); m.mem[0] = 0x4800; m.run(max_instructions=10); "
+                   "print(time.perf_counter() - t); from kss_frames import FrameLoop; "
+                   "loop = FrameLoop(seconds=10.0); t = time.perf_counter(); loop.run(); "
                    "print(time.perf_counter() - t)")
 
 
-def compile_seconds() -> float:
-    """Wall time of a first fast run in a fresh interpreter with an empty numba cache."""
+def compile_seconds() -> tuple[float, float]:
+    """In a fresh interpreter with empty numba and translation caches: the wall time of a
+    first fast run (numba compiles the interpreter), then of a first KSS flight of 200
+    frames (numba compiles the translator's driver, LLVM the KSS code)."""
     with tempfile.TemporaryDirectory() as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache, SIGMA2_TRANSLATE_DIR=cache,
+                   PYTHONPATH=os.path.dirname(os.path.abspath(__file__)))
         out = subprocess.run([sys.executable, "-c", COMPILE_SNIPPET], env=env, check=True,
                              capture_output=True, text=True).stdout
-    return float(out.split()[-1])
+    interpreter, translation = out.split()[-2:]
+    return float(interpreter), float(translation)
 
 
 def measure(seconds: float, repeats: int, compile_too: bool) -> dict:
@@ -51,10 +59,11 @@ def measure(seconds: float, repeats: int, compile_too: bool) -> dict:
     start = time.perf_counter()
     loop = FrameLoop(SCENARIO, seconds)
     prepare_s = time.perf_counter() - start
-    first = loop.run(10)                               # numba: load the cache (or compile)
+    first = loop.run()               # numba: load its cache (or compile); the KSS translation
     source = "numba cache" if fast.LOOPS[False].stats.cache_hits else "compiled"
     loop.run()                                         # warm-up
     runs = [loop.run() for _ in range(repeats)]
+    interpreted = [loop.run(translated=False) for _ in range(repeats)]
     flights, flight_cpus = [], []
     for _ in range(repeats):
         start, cpu = time.perf_counter(), time.process_time()
@@ -76,6 +85,10 @@ def measure(seconds: float, repeats: int, compile_too: bool) -> dict:
             "frames_per_s": loop.frames / wall,
             "wall_s_per_flight_hour": wall * per_hour,
         },
+        "interpreter": {
+            "wall_s": statistics.median(r.wall_s for r in interpreted),
+            "mips": statistics.median(r.rate for r in interpreted) / 1e6,
+        },
         "fly": {"wall_s": fly_s, "wall_s_per_flight_hour": fly_s * per_hour,
                 "non_emulation_s": fly_s - wall, "cpu_s": fly_cpu,
                 "non_emulation_cpu_s": fly_cpu - cpu},
@@ -94,6 +107,8 @@ def report(r: dict) -> str:
         f"emulation (run_frames): {e['mips']:7.1f} M instructions/s wall "
         f"({e['cpu_mips']:.1f} M/s thread CPU), {e['frames_per_s']:,.0f} frames/s, "
         f"{e['wall_s_per_flight_hour']:.3f} s per flight-hour",
+        f"the same, interpreted : {r['interpreter']['mips']:7.1f} M instructions/s wall "
+        f"(fast.run, no translation)",
         f"fly end to end        : {f['wall_s']:.3f} s ({f['wall_s_per_flight_hour']:.3f} s per "
         f"flight-hour), of which not emulation {f['non_emulation_s']:.3f} s",
         f"fly, process CPU time : {f['cpu_s']:.3f} s, of which not emulation "
@@ -102,7 +117,9 @@ def report(r: dict) -> str:
         f"({r['first_call']['from']})",
     ]
     if r["compile_s"] is not None:
-        lines.append(f"compile from scratch  : {r['compile_s']:.1f} s")
+        interpreter, translation = r["compile_s"]
+        lines.append(f"compile from scratch  : {interpreter:.1f} s the interpreter, then "
+                     f"{translation:.1f} s a first 200-frame KSS flight (driver + LLVM)")
     m = r["machine"]
     lines.append(f"machine: {m['nproc']} x {m['cpu']}, load average {m['load_average']}")
     return "\n".join(lines)

@@ -1,6 +1,6 @@
 """Benchmark: our KSS frame loop against SIMH's Honeywell 316, side by side in one run.
 
-    python tools/bench/vs_simh.py [--repeats 5] [--steps 200000000] [--frames 20000] [--json]
+    python tools/bench/vs_simh.py [--repeats 5] [--steps 200000000] [--frames 72000] [--json]
 
 The peer is ``h316`` of Debian's ``simh`` package (``sudo apt-get install simh``; without it
 this prints how to install it and exits with status 1). It runs a fixed-point kernel for the
@@ -92,7 +92,7 @@ def simh_rate(h316: str, steps: int, directory: Path) -> tuple[float, float]:
 
 def measure(h316: str, repeats: int, steps: int, frames: int) -> dict:
     loop = FrameLoop(SCENARIO, frames * 0.05)
-    loop.run(10)                                          # numba cache / compile, warm-up
+    loop.run()                             # numba cache / compile, the translation, warm-up
     simh, ours = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeats):
@@ -131,7 +131,8 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--steps", type=int, default=200_000_000,
                         help="SIMH instructions of the long run (the short one is 1/20)")
-    parser.add_argument("--frames", type=int, default=20_000, help="KSS frames per run")
+    parser.add_argument("--frames", type=int, default=72_000,
+                        help="KSS frames per run (default 72,000: a flight-hour)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     args = parser.parse_args()
     if args.repeats < 1 or args.steps < 20 or args.frames < 1:
