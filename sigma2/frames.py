@@ -6,10 +6,12 @@ Everything else (the other registers, indicators, memory) carries over from fram
 Each instruction's counts (``state.Counter``) are also accounted to its frame and to the address
 range its address lies in, so that one run times every program of an image separately.
 
-``fast=True`` runs the whole flight in the compiled loop (``fast._run``), no Python per frame:
-it returns only every ``fast.SLICE`` instructions (so that Ctrl-C is seen, ``interrupts``) and
-for the instructions it does not execute (direct-control handlers, faults), which run here
-with ``cpu.step`` inside the same frame. ``fast=False`` is a plain loop over ``cpu.step``.
+``fast=True`` runs the whole flight in compiled code, no Python per frame: translated into
+native code (``translate.py``) for a flight of ``translate.MIN_FRAMES`` frames or more on a
+64K machine without a profile, else in the compiled interpreter (``fast._run``). Either returns
+only every ``fast.SLICE`` instructions (so that Ctrl-C is seen, ``interrupts``) and for the
+instructions it does not execute (direct-control handlers, faults), which run here with
+``cpu.step`` inside the same frame. ``fast=False`` is a plain loop over ``cpu.step``.
 Both leave the machine exactly as running the frames one by one with ``Machine.run`` would.
 A KeyboardInterrupt stops either at an instruction boundary (the partial results are lost).
 """
@@ -93,10 +95,11 @@ def run_frames(machine: MachineState, start: int, end: int, input_addresses, inp
 
 def _fly_fast(m, start, end, inputs, words, records, recorded, slot_of, counts, budget,
               check) -> None:
-    from sigma2 import fast      # numba is imported only for a fast flight
+    from sigma2 import fast, translate      # numba is imported only for a fast flight
+    run = translate.run if translate.translates(m, len(words)) else fast.run
     frame, executed = 0, -1
     while True:
-        status, frame, executed = fast.run(
+        status, frame, executed = run(
             m, start=start, until=end, budget=budget, frame=frame, executed=executed,
             input_addresses=inputs, input_words=words, record_addresses=records,
             recorded=recorded, slot_of=slot_of, frame_counts=counts)
