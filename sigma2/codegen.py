@@ -79,6 +79,11 @@ class _Function:
     def set(self, name: str, value: ir.Value) -> None:
         self.b.store(value, self.var[name])
 
+    def assign(self, **values: ir.Value) -> None:
+        """Set several variables."""
+        for name, value in values.items():
+            self.set(name, value)
+
     def load(self, address: ir.Value) -> ir.Value:
         return self.b.zext(self.b.load(self.b.gep(self.mem, [address])), I64)
 
@@ -375,27 +380,23 @@ class _Blocks:
             if h == isa.OP_SUB:
                 operand = b.xor(operand, _c(isa.WORD_MASK))
             a, c, overflow = f.add16(f.get("a"), operand, _c(int(h == isa.OP_SUB)))
-            f.set("a", a)
-            f.set("c", c)
+            f.assign(a=a, c=c)
             f.sticky_ov(overflow)
         elif h == isa.OP_IM:
             r, c, overflow = f.add16(f.load(ea), _c(0), _c(1))
             f.store(ea, r)
-            f.set("c", c)
+            f.assign(c=c)
             f.sticky_ov(overflow)
         elif h == isa.OP_MUL:
             e, a = f.multiply(f.get("a"), f.load(ea))
-            f.set("e", e)
-            f.set("a", a)
+            f.assign(e=e, a=a)
         elif h == isa.OP_DIV:
             e, a, failed = f.divide(f.get("e"), f.get("a"), f.load(ea))
-            f.set("e", e)
-            f.set("a", a)
+            f.assign(e=e, a=a)
             f.sticky_ov(failed)
         elif h == isa.OP_CP:
             c, ov = f.compare(f.get("a"), f.load(ea))
-            f.set("c", c)
-            f.set("ov", ov)
+            f.assign(c=c, ov=ov)
         elif h == isa.OP_B:
             if d.amode != fast.AM_STATIC:
                 f.set("p", ea)
@@ -424,8 +425,7 @@ class _Blocks:
         else:
             count = _c(w & isa.SHIFT_COUNT_MASK)
         e, a, overflow = f.shift(f.get("e"), f.get("a"), count, isa.SHIFTS[(w >> 5) & 7])
-        f.set("e", e)
-        f.set("a", a)
+        f.assign(e=e, a=a)
         f.sticky_ov(overflow)
 
     def _copy(self, d: blocks.Decoded, nxt: int) -> None:
