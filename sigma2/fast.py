@@ -17,9 +17,9 @@ arrays of an inlined multi-branch step function, which made a shared ``_step`` k
 
 Whatever the loop does not execute itself it hands back to Python *before* touching any state:
 a direct-control code other than ``RD X'C0'`` (embedding programs' handlers), an undefined word,
-memory-addressed I/O, or an address outside a memory smaller than 64K. ``run_fast`` then executes
-that one instruction with ``cpu.step``, which runs the handler or raises the very same
-``MachineFault``, and resumes the loop (``frames.py`` does the same inside a frame).
+memory-addressed I/O, or an address outside a memory smaller than 64K. ``tiers.run_machine``
+then executes that one instruction with ``cpu.step``, which runs the handler or raises the very
+same ``MachineFault``, and resumes the loop (``frames.py`` does the same inside a frame).
 """
 from __future__ import annotations
 
@@ -450,7 +450,7 @@ def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1, 
         ) -> tuple[int, int, int]:
     """One compiled ``_run`` call (``LOOPS``) over machine ``m`` (arguments as there; -1 =
     none). The arrays must be C-contiguous int64 (addresses, slots, counts) and uint16
-    (words); the caller (``run_fast``, ``frames.run_frames``) has checked them."""
+    (words); the caller (``tiers.run_machine``, ``frames.run_frames``) has checked them."""
     profiling = m.profile is not None
     return LOOPS[profiling](
         m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS),
@@ -458,22 +458,3 @@ def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1, 
         frame_counts, slot_of is not None, input_addresses, input_words, record_addresses,
         recorded, start, until, budget, frame, executed,
         SLICE if slice_size is None else slice_size, decode_cache(m.memory_words), *TABLES)
-
-
-def run_fast(m: MachineState, until: int | None, budget: int,
-             check: Callable[[], None]) -> StopReason:
-    """``Machine.run(fast=True)``: the compiled loop in slices of ``SLICE`` instructions, with
-    ``check()`` (``interrupts.deferred``: raises a pending KeyboardInterrupt) between two, and
-    Python (``cpu.step``) executing the instructions it hands back."""
-    executed = 0
-    while True:
-        status, _, executed = run(m, until=-1 if until is None else until, budget=budget,
-                                  executed=executed)
-        if status == STATUS_DONE:
-            return StopReason.BREAKPOINT
-        if status == STATUS_BUDGET:
-            return StopReason.BUDGET
-        if status == STATUS_ESCAPE:
-            cpu.step(m)          # a handler, or the MachineFault the reference raises
-            executed += 1
-        check()

@@ -6,9 +6,9 @@ Everything else (the other registers, indicators, memory) carries over from fram
 Each instruction's counts (``state.Counter``) are also accounted to its frame and to the address
 range its address lies in, so that one run times every program of an image separately.
 
-``fast=True`` runs the whole flight in compiled code, no Python per frame: translated into
-native code (``translate.py``) for a flight of ``translate.MIN_FRAMES`` frames or more on a
-64K machine without a profile, else in the compiled interpreter (``fast._run``). Either returns
+``fast=True`` runs the whole flight in compiled code, no Python per frame: in the compiled
+interpreter (``fast._run``) and, once the machine has run ``tiers.TRANSLATE_AFTER``
+instructions, translated into native code (``translate.py``; ``tiers.py``). Either returns
 only every ``fast.SLICE`` instructions (so that Ctrl-C is seen, ``interrupts``) and for the
 instructions it does not execute (direct-control handlers, faults), which run here with
 ``cpu.step`` inside the same frame. ``fast=False`` is a plain loop over ``cpu.step``.
@@ -95,11 +95,10 @@ def run_frames(machine: MachineState, start: int, end: int, input_addresses, inp
 
 def _fly_fast(m, start, end, inputs, words, records, recorded, slot_of, counts, budget,
               check) -> None:
-    from sigma2 import fast, translate      # numba is imported only for a fast flight
-    run = translate.run if translate.translates(m, len(words)) else fast.run
+    from sigma2 import fast, tiers      # numba is imported only for a fast flight
     frame, executed = 0, -1
     while True:
-        status, frame, executed = run(
+        status, frame, executed = tiers.run(
             m, start=start, until=end, budget=budget, frame=frame, executed=executed,
             input_addresses=inputs, input_words=words, record_addresses=records,
             recorded=recorded, slot_of=slot_of, frame_counts=counts)

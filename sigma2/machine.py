@@ -206,8 +206,8 @@ class Machine:
             max_instructions = DEFAULT_BUDGET_FAST if fast else DEFAULT_BUDGET_REFERENCE
         with interrupts.deferred() as check:
             if fast:
-                from sigma2.fast import run_fast      # numba is imported only for a fast run
-                return run_fast(self, until, max_instructions, check)
+                from sigma2.tiers import run_machine     # numba is imported for a fast run only
+                return run_machine(self, until, max_instructions, check)
             return self._run_reference(until, max_instructions, on_step, check)
 
     def _run_reference(self, until: int | None, budget: int, on_step, check) -> StopReason:

@@ -1,20 +1,21 @@
-"""The block translator: a flight of frames as native code, exactly as the interpreters run it.
+"""The block translator: a run as native code, exactly as the interpreters run it.
 
-``frames.run_frames(fast=True)`` comes here for a flight of at least ``MIN_FRAMES`` frames on
-a 64K machine without a profile (everything else runs in ``fast.run``). The code reachable
-from the frame's start is cut into basic blocks (``blocks.discover``), written out as LLVM IR
-(``codegen.generate``) and compiled by LLVM (llvmlite, which numba is built on) into one
-function; its object code is kept on disk under ``cache_directory()``, named by the hash of
-the IR, the host CPU and llvmlite's version, so the next flight of the same code loads it at
-once. A compiled numba loop (``_fly``, the frame loop of ``fast._run``) calls that function for
-runs of blocks and interprets everything else.
+A 64K machine without a profile comes here once it has run ``tiers.TRANSLATE_AFTER``
+instructions, from the frame runner and from ``Machine.run`` alike (``tiers.py``). The code
+reachable from the frame's start (or from P) is cut into basic blocks (``blocks.discover``),
+written out as LLVM IR (``codegen.generate``: a function per region of blocks) and compiled by
+LLVM (llvmlite, numba's own binding). Its object code is kept on disk under
+``cache_directory()``, named by the hash of the code, the translator's sources, llvmlite's
+version and the host CPU, so the next run of the same code loads it at once. A compiled numba
+loop (``_fly``, the frame loop of ``fast._run``) calls those functions for runs of blocks and
+interprets everything else.
 
 Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
 - a block runs only while each of its words still holds what it was translated from
-  (``valid``): rechecked on entry to the compiled call (Python may have changed memory), after
-  each frame's input words if one of them is a word of the code, after each instruction the
-  interpreter runs that stores or starts a frame, and after a translated store that hits a
-  word of the code (the native code leaves right after such a store);
+  (``valid``): all are rechecked on entry to the compiled call (Python may have changed
+  memory) and after an interpreted store; a translated store into a block's word, or a frame's
+  input word written there, marks that block stale (rechecked before it runs again), and a
+  store into the running block leaves it right after the store;
 - a block runs only if it fits in the frame's budget and the call's slice; what does not (no
   block at P, a stale block, the budget's last instructions, an instruction handed back to
   Python) runs one instruction at a time in ``fast._run``.
@@ -36,9 +37,6 @@ from numba.extending import intrinsic
 from sigma2 import blocks, codegen, fast, isa
 from sigma2.state import N_COUNTERS, MachineState
 
-MIN_FRAMES = 200
-"""Flights shorter than this run in ``fast.run``: translating (about a second for the KSS
-code, once per code: the object code is cached) would cost more than it saves."""
 MEMORY = blocks.MEMORY
 ST_P, ST_EXECUTED, ST_LIMIT, ST_ROW = 0, codegen.EXECUTED, codegen.LIMIT, codegen.ROW
 ST_REGISTERS = (isa.P, isa.L, isa.T, isa.X1, isa.X2, isa.E, isa.A)
@@ -282,18 +280,22 @@ def _fly(functions, mem, regs, flags, counts, slot_of, frame_counts, input_addre
     return status, frame, executed
 
 
-def translates(m: MachineState, frames: int) -> bool:
-    """Whether a flight of ``frames`` frames on ``m`` runs translated."""
-    return frames >= MIN_FRAMES and m.profile is None and m.memory_words == MEMORY
+_NO_RANGES = np.zeros(MEMORY, dtype=np.int64)
+"""``slot_of`` of a run without ranges (``Machine.run``): every address in slot 0."""
 
 
-def run(m: MachineState, *, start: int, until: int, budget: int, frame: int, executed: int,
-        input_addresses: np.ndarray, input_words: np.ndarray, record_addresses: np.ndarray,
-        recorded: np.ndarray, slot_of: np.ndarray, frame_counts: np.ndarray,
+def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1,
+        frame: int = 0, executed: int = 0, input_addresses: np.ndarray = fast.NO_ADDRESSES,
+        input_words: np.ndarray = fast.NO_WORDS,
+        record_addresses: np.ndarray = fast.NO_ADDRESSES, recorded: np.ndarray = fast.NO_WORDS,
+        slot_of: np.ndarray | None = None, frame_counts: np.ndarray | None = None,
         slice_size: int | None = None) -> tuple[int, int, int]:
-    """As ``fast.run`` for a flight of frames (``frames.run_frames``) on a 64K machine without
-    a profile, through the blocks of the code at ``start``."""
-    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1])
+    """As ``fast.run`` (the same arguments and result) on a 64K machine without a profile,
+    through the blocks of the code at ``start`` (at P if ``start`` < 0)."""
+    if slot_of is None:                 # counts per range are not kept: a scratch row
+        slot_of, frame_counts = _NO_RANGES, np.zeros((1, 1, N_COUNTERS), dtype=np.int64)
+    tr = translation(m.mem, start if start >= 0 else m.p, until, slot_of,
+                     frame_counts.shape[1])
     return _fly(tr.functions, m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS), slot_of,
                 frame_counts, input_addresses, input_words, record_addresses, recorded, start,
                 until, budget, frame, executed, fast.SLICE if slice_size is None else slice_size,

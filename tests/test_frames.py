@@ -201,12 +201,14 @@ def test_direct_control_handler_inside_a_frame(fast):
     assert run.counts[:, 0, Counter.INSTRUCTIONS].tolist() == [3, 3, 3]
 
 
-@pytest.mark.parametrize("frames, engine", [(199, "fast"), (200, "translate")])
-def test_the_fast_flight_is_one_compiled_call(monkeypatch, tmp_path, frames, engine):
-    """No Python per frame: no handler, one call of the compiled loop - the interpreter
-    (``fast.run``) below ``translate.MIN_FRAMES`` frames, the translated code from there on."""
-    from sigma2 import translate
+@pytest.mark.parametrize("after, engine", [(10**12, "fast"), (0, "translate")])
+def test_the_fast_flight_is_one_compiled_call(monkeypatch, tmp_path, after, engine):
+    """No Python per frame: no handler, one call of the compiled loop - of the interpreter
+    (``fast.run``), or of the translated code once the machine is past
+    ``tiers.TRANSLATE_AFTER`` instructions."""
+    from sigma2 import tiers, translate
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
+    monkeypatch.setattr(tiers, "TRANSLATE_AFTER", after)
     calls = []
     for module in (fast_module, translate):
         def counted(*args, real=module.run, name=module.__name__, **kwargs):
@@ -216,8 +218,8 @@ def test_the_fast_flight_is_one_compiled_call(monkeypatch, tmp_path, frames, eng
     m = Machine()
     m.load_words(CODE, [page0(isa.OP_LDA, 0x50), page0(isa.OP_ADD, 0x51),
                         page0(isa.OP_STA, 0x51)])
-    run = run_frames(m, CODE, CODE + 3, [0x50], np.ones((frames, 1), dtype=np.uint16), [0x51])
-    assert calls == [(f"sigma2.{engine}", 0)] and run.recorded[-1, 0] == frames
+    run = run_frames(m, CODE, CODE + 3, [0x50], np.ones((200, 1), dtype=np.uint16), [0x51])
+    assert calls == [(f"sigma2.{engine}", 0)] and run.recorded[-1, 0] == 200
 
 
 def test_bad_arguments_are_refused_before_running():

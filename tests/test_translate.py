@@ -10,8 +10,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sigma2 import Machine, blocks, fast, isa, translate
+from sigma2 import Machine, MachineFault, blocks, fast, isa, tiers, translate
 from sigma2.frames import run_frames
+from test_differential import EDGE, WORD
 from test_frames import CODE, DATA, fly, machine_with, page0, words_strategy
 
 OUT = 0x8000            # the operations program's results (X2-based stores)
@@ -24,9 +25,10 @@ SHIFT_COUNTS = (0, 1, 2, 7, 15, 16, 17, 30, 31)
 
 @pytest.fixture(autouse=True)
 def translated(tmp_path, monkeypatch):
-    """Every flight of these tests runs translated (however short), compiled into tmp_path."""
+    """Every run of these tests is translated from its first instruction, compiled into
+    tmp_path."""
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
-    monkeypatch.setattr(translate, "MIN_FRAMES", 0)
+    monkeypatch.setattr(tiers, "TRANSLATE_AFTER", 0)
 
 
 def flown(program, how, inputs, words, records, ranges, budget, setup=None):
@@ -35,7 +37,7 @@ def flown(program, how, inputs, words, records, ranges, budget, setup=None):
     if setup:
         setup(m)
     if how == "translated":
-        assert translate.translates(m, len(words))
+        assert tiers.translates(m)
         how = "fast"
     error, recorded, counts = fly(m, how, CODE + len(program), inputs, words, records, ranges,
                                   budget)
@@ -45,7 +47,7 @@ def flown(program, how, inputs, words, records, ranges, budget, setup=None):
 def interpreted(monkeypatch, *args):
     """The same flight on the compiled interpreter (``fast.run``)."""
     with monkeypatch.context() as patch:
-        patch.setattr(translate, "MIN_FRAMES", 10**9)
+        patch.setattr(tiers, "TRANSLATE_AFTER", 10**12)
         return flown(*args)
 
 
@@ -179,20 +181,55 @@ def test_every_operation_agrees_with_the_interpreter(monkeypatch):
     assert_same(ours, theirs)
 
 
-def test_the_kss_flight_is_the_interpreters():
-    """A KSS flight (aileron-step, 30 s): every frame's words, counts per range and the final
-    memory as on the compiled interpreter; the translation ran it with no instruction
-    interpreted (its blocks hold the whole frame)."""
+@pytest.mark.parametrize("after", [0, 50_000])
+def test_the_kss_flight_is_the_interpreters(after):
+    """A KSS flight (aileron-step, 30 s), translated from the start or from a threshold
+    crossed in frame 64: every frame's words, counts per range and the final memory as on the
+    compiled interpreter."""
     from kss747 import harness
     flights = []
-    for minimum in (0, 10**9):
-        translate.MIN_FRAMES = minimum
+    for threshold in (after, 10**12):
+        tiers.TRANSLATE_AFTER = threshold
         flights.append(harness.fly("aileron-step", 30.0))
     ours, theirs = flights
     np.testing.assert_array_equal(ours.counts, theirs.counts)
     np.testing.assert_array_equal(ours.memory, theirs.memory)
     for name in theirs.words:
         np.testing.assert_array_equal(ours.words[name], theirs.words[name])
+
+
+@settings(max_examples=60, deadline=None)
+@given(words=st.lists(WORD, min_size=1, max_size=40), at=st.integers(0, 0xFFFF),
+       regs=st.lists(st.one_of(st.integers(0, 0xFFFF), EDGE), min_size=7, max_size=7),
+       ov=st.integers(0, 1), c=st.integers(0, 1),
+       until_offset=st.one_of(st.none(), st.integers(0, 50)),
+       budget=st.one_of(st.none(), st.integers(0, 300)))
+def test_machine_run_translated_agrees_with_the_reference(words, at, regs, ov, c,
+                                                         until_offset, budget):
+    """``Machine.run(fast=True)`` goes through the translator too (``tiers.run_machine``):
+    stop reason, fault, memory, registers, indicators, counters and handler calls (which
+    change A) as on the reference, with breakpoints and budgets anywhere."""
+    until = None if until_offset is None else (at + until_offset) & 0xFFFF
+    results = []
+    for fast_path in (False, True):
+        log = []
+        m = Machine()
+        for k, w in enumerate(words):
+            m.mem[(at + k) % 65536] = w
+        m.regs[1:] = regs
+        m.p, m.ov, m.c = at, ov, c
+
+        def handler(mach):
+            log.append((mach.p, int(mach.regs[isa.A])))
+            mach.regs[isa.A] = (int(mach.regs[isa.A]) + 0x42) & 0xFFFF
+        m.on_direct("WD", 0x42, handler)
+        try:
+            reason, error = m.run(until=until, max_instructions=budget or 500,
+                                  fast=fast_path), None
+        except MachineFault as fault:
+            reason, error = None, (fault.p, fault.word, fault.text, fault.reason)
+        results.append((reason, error, log, m.snapshot()))
+    assert results[0] == results[1]
 
 
 def test_a_store_into_its_own_block_is_seen(monkeypatch):
@@ -268,15 +305,24 @@ def test_discovery_cuts_blocks_where_the_machine_can_enter():
     assert runs == [[CODE, CODE + 1], [CODE + 2], [CODE + 4], [CODE + 5]]
 
 
-def test_short_flights_and_profiles_stay_on_the_interpreter(monkeypatch):
-    """Translation is for long flights on 64K machines without a per-address profile."""
-    monkeypatch.setattr(translate, "MIN_FRAMES", 200)
+def test_the_tier_is_the_machines_own_count(monkeypatch):
+    """A machine runs translated once it has executed ``TRANSLATE_AFTER`` instructions, and
+    never with a per-address profile or less than 64K words; an interpreted call stops at the
+    threshold (the caller goes on translated)."""
+    monkeypatch.setattr(tiers, "TRANSLATE_AFTER", 1000)
     m = Machine()
-    assert translate.translates(m, 200) and not translate.translates(m, 199)
+    m.load_words(CODE, [isa.RESET_OV_WORD, isa.memory_word(isa.OP_B, -1, relative=True)])
+    m.p = CODE
+    calls = []
+    for module in (fast, translate):
+        monkeypatch.setattr(module, "run", lambda *a, real=module.run, name=module.__name__,
+                            **k: calls.append(name) or real(*a, **k))
+    assert not tiers.translates(m)
+    m.run(max_instructions=1500)
+    assert calls == ["sigma2.fast", "sigma2.translate"] and m.instructions == 1500
+    assert tiers.translates(m)
     m.enable_profile()
-    assert not translate.translates(m, 10_000)
-    assert not translate.translates(Machine(memory_words=4096), 10_000)
-    m = Machine()
-    m.load_words(CODE, [isa.RESET_OV_WORD])
-    run = run_frames(m, CODE, CODE + 1, [], np.zeros((3, 0), np.uint16), [])
-    assert run.frames == 3 and m.counts[0] == 3
+    assert not tiers.translates(m)
+    small = Machine(memory_words=4096)
+    small.counts[0] = 10**6
+    assert not tiers.translates(small)

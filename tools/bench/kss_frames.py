@@ -16,8 +16,9 @@ import numpy as np
 
 from kss747 import harness
 from kss747 import variables as V
-from sigma2 import Machine, translate
+from sigma2 import Machine, tiers
 from sigma2.frames import run_frames
+from sigma2.state import MAX_BUDGET
 
 SCENARIO = "aileron-step"
 """The fixed scenario: kinematic (no JSBSim, so it is the same on every machine), every analogue
@@ -55,14 +56,16 @@ class FrameLoop:
         self.frames = len(self.words)
 
     def run(self, frames: int | None = None, translated: bool = True) -> Timed:
-        """Fly the first ``frames`` frames (all by default) on a fresh machine: translated
-        (``sigma2.translate``, as ``fly`` does for flights of ``translate.MIN_FRAMES`` frames
-        or more) or on the compiled interpreter (``fast.run``)."""
+        """Fly the first ``frames`` frames (all by default) on a fresh machine: as ``fly``
+        does (interpreted, then translated once the machine has run
+        ``tiers.TRANSLATE_AFTER`` instructions) or, if not ``translated``, on the compiled
+        interpreter (``fast.run``) alone."""
         words = self.words[:frames]
         m = Machine()
         m.mem[:] = self.image.memory
-        minimum = translate.MIN_FRAMES
-        translate.MIN_FRAMES = 0 if translated else len(words) + 1
+        threshold = tiers.TRANSLATE_AFTER
+        if not translated:
+            tiers.TRANSLATE_AFTER = MAX_BUDGET
         try:
             wall, cpu = time.perf_counter(), time.thread_time()
             run_frames(m, harness.FRAME_START, harness.FRAME_END, self.addresses, words,
@@ -70,7 +73,7 @@ class FrameLoop:
                        budget_per_frame=harness.BUDGET_PER_FRAME, fast=True)
             cpu, wall = time.thread_time() - cpu, time.perf_counter() - wall
         finally:
-            translate.MIN_FRAMES = minimum
+            tiers.TRANSLATE_AFTER = threshold
         return Timed(m.instructions, len(words), wall, cpu)
 
 

@@ -6,7 +6,8 @@ Flies the fixed kinematic scenario ``aileron-step`` (``kss_frames.SCENARIO``) fo
 of flight (20 frames per second) and prints, as medians of ``--repeats`` runs after a warm-up:
 
 - emulation: the frame loop alone (``run_frames`` exactly as ``fly`` calls it, the input
-  words prepared beforehand, translated by ``sigma2.translate``): emulated instructions/s
+  words prepared beforehand: interpreted, then translated by ``sigma2.translate``, as
+  ``sigma2.tiers`` decides): emulated instructions/s
   (wall and thread CPU), frames/s and wall time per flight-hour; and the same flight on the
   compiled interpreter alone (``fast.run``), for comparison;
 - ``fly``: the same flight end to end through ``kss747.harness.fly`` (input history, encoding,
