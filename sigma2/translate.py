@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections import OrderedDict
 from pathlib import Path
 
 import llvmlite
@@ -53,18 +54,14 @@ def cache_directory() -> Path:
 
 
 # ------------------------------------------------------------------ LLVM
-_TARGET: list = []
-
-
 def _target_machine():
-    if not _TARGET:
-        llvm.initialize_native_target()
-        llvm.initialize_native_asmprinter()
-        target = llvm.Target.from_default_triple()
-        _TARGET.append(target.create_target_machine(
-            cpu=llvm.get_host_cpu_name(), features=llvm.get_host_cpu_features().flatten(),
-            opt=3, codemodel="jitdefault"))
-    return _TARGET[0]
+    """A target machine for the host CPU: a new one each time, since an execution engine
+    takes ownership of its own (and disposes of it with itself)."""
+    llvm.initialize_native_target()
+    llvm.initialize_native_asmprinter()
+    return llvm.Target.from_default_triple().create_target_machine(
+        cpu=llvm.get_host_cpu_name(), features=llvm.get_host_cpu_features().flatten(),
+        opt=3, codemodel="jitdefault")
 
 
 SOURCES = tuple(Path(module.__file__) for module in (blocks, codegen, fast, isa))
@@ -126,31 +123,46 @@ class Translation:
     def __init__(self, code: blocks.Code, runs: list[list[int]], key: bytes, until: int,
                  slot_of: np.ndarray):
         self.blocks = runs
-        tm = _target_machine()
         ir_text = lambda: codegen.generate(code, runs, until, slot_of)  # noqa: E731
         regions = codegen.regions(runs)
-        self.engine, self.functions = _load(_object_code(key, ir_text, tm), len(regions), tm)
+        self.engine, self.functions = _load(_object_code(key, ir_text, _target_machine()),
+                                            len(regions), _target_machine())
         self.region_of = np.full(MEMORY, -1, dtype=np.int32)
         for r, numbers in enumerate(regions):
             self.region_of[[runs[n][0] for n in numbers]] = r
         self.first = np.array([b[0] for b in runs], dtype=np.int64)
         self.length = np.array([len(b) for b in runs], dtype=np.int64)
         self.offset = np.concatenate([[0], np.cumsum(self.length)[:-1]]).astype(np.int64)
-        addresses = np.array([q for b in runs for q in b], dtype=np.int64)
-        self.words = np.ascontiguousarray(code.mem[addresses], dtype=np.uint16)
+        self.addresses = np.array([q for b in runs for q in b], dtype=np.int64)
+        self.words = np.ascontiguousarray(code.mem[self.addresses], dtype=np.uint16)
+        self.slots = slot_of[self.addresses].copy()
         self.block_at = np.full(MEMORY, -1, dtype=np.int32)
         for number, block in enumerate(runs):
             self.block_at[block] = number
         self.valid = np.zeros(max(len(runs), 1), dtype=np.int8)
 
+    def holds(self, mem: np.ndarray, slot_of: np.ndarray) -> bool:
+        """Memory still holds every word of the blocks, and the ranges place them alike."""
+        return (np.array_equal(mem[self.addresses], self.words)
+                and np.array_equal(slot_of[self.addresses], self.slots))
 
-_TRANSLATIONS: dict[bytes, Translation] = {}
+
+KEPT = 32
+"""Translations kept in a process (the least recently used goes first)."""
+_TRANSLATIONS: OrderedDict[bytes, Translation] = OrderedDict()
+_LAST: OrderedDict[tuple[int, int, int], Translation] = OrderedDict()
 
 
 def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
                 n_slots: int) -> Translation:
     """The translation of the code in ``mem`` from ``start``, kept per code (its blocks and
-    their words), end address and ranges: a sweep that patches only data flies one."""
+    their words), end address and ranges: a sweep that patches only data flies one. The last
+    one for (start, until, ranges) is taken again at once while its words and ranges hold
+    (each call of a long flight): a block holds its words however the rest of memory
+    changed, and code that another discovery would have added runs interpreted."""
+    last = _LAST.get((start, until, n_slots))
+    if last is not None and last.holds(mem, slot_of):
+        return last
     code = blocks.Code(mem)
     runs = blocks.discover(code, start, until, slot_of)
     addresses = np.array([q for b in runs for q in b], dtype=np.int64)
@@ -160,6 +172,12 @@ def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
     key = hashlib.sha256(key).digest()
     if key not in _TRANSLATIONS:
         _TRANSLATIONS[key] = Translation(code, runs, key, until, slot_of)
+        while len(_TRANSLATIONS) > KEPT:
+            _TRANSLATIONS.popitem(last=False)
+    _TRANSLATIONS.move_to_end(key)
+    _LAST[start, until, n_slots] = _TRANSLATIONS[key]
+    while len(_LAST) > KEPT:
+        _LAST.popitem(last=False)
     return _TRANSLATIONS[key]
 
 

@@ -326,3 +326,39 @@ def test_the_tier_is_the_machines_own_count(monkeypatch):
     small = Machine(memory_words=4096)
     small.counts[0] = 10**6
     assert not tiers.translates(small)
+
+
+def test_code_rewritten_between_flights_is_seen():
+    """Python rewrites a word of the code between two flights of one machine (the kept
+    translation no longer holds): the second flight runs the new word, as the reference."""
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1),
+               page0(isa.OP_STA, DATA + 2)]
+    results = []
+    for fast_path in (True, False):
+        m = machine_with(program, [])
+        for word in (page0(isa.OP_ADD, DATA + 1), page0(isa.OP_SUB, DATA + 3)):
+            m.mem[CODE + 1] = word
+            run = run_frames(m, CODE, CODE + 3, [DATA], np.arange(5).reshape(5, 1),
+                             [DATA + 2], fast=fast_path)
+            results.append(run.recorded)
+        results.append(m.snapshot())
+    assert results[2] == results[5]
+    for ours, theirs in zip(results[:2], results[3:5]):
+        np.testing.assert_array_equal(ours, theirs)
+    assert not np.array_equal(results[0], results[1])
+
+
+def test_translations_are_kept_least_recently_used_first(monkeypatch):
+    """A process keeps ``KEPT`` translations; one dropped and flown again is loaded anew
+    (an execution engine owns its target machine: dropping one must not break another)."""
+    monkeypatch.setattr(translate, "KEPT", 1)
+    programs = [[page0(isa.OP_LDA, DATA), page0(op, DATA + 1), page0(isa.OP_STA, DATA + 2)]
+                for op in (isa.OP_ADD, isa.OP_SUB, isa.OP_AND, isa.OP_ADD)]
+    for program in programs:
+        m = machine_with(program, [])
+        run = run_frames(m, CODE, CODE + 3, [DATA], np.arange(4).reshape(4, 1), [DATA + 2])
+        expected = machine_with(program, [])
+        reference = run_frames(expected, CODE, CODE + 3, [DATA], np.arange(4).reshape(4, 1),
+                               [DATA + 2], fast=False)
+        np.testing.assert_array_equal(run.recorded, reference.recorded)
+        assert len(translate._TRANSLATIONS) == 1
