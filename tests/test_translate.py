@@ -352,6 +352,8 @@ def test_translations_are_kept_least_recently_used_first(monkeypatch):
     """A process keeps ``KEPT`` translations; one dropped and flown again is loaded anew
     (an execution engine owns its target machine: dropping one must not break another)."""
     monkeypatch.setattr(translate, "KEPT", 1)
+    monkeypatch.setattr(translate, "_TRANSLATIONS", translate.OrderedDict())
+    monkeypatch.setattr(translate, "_LAST", translate.OrderedDict())
     programs = [[page0(isa.OP_LDA, DATA), page0(op, DATA + 1), page0(isa.OP_STA, DATA + 2)]
                 for op in (isa.OP_ADD, isa.OP_SUB, isa.OP_AND, isa.OP_ADD)]
     for program in programs:
