@@ -1,4 +1,4 @@
-"""Benchmark: emulated instructions per second of both interpreters on a fixed-point loop.
+"""Benchmark: emulated instructions per second of each engine on a fixed-point loop.
 
 A first-order filter in the 1975 style, iterated without end: ``LDA IN / MUL K / SALD 1 /
 ADD STATE / STA STATE / RD X'C0' / IM COUNT / B $-7`` (8 instructions per pass), stopped by the
@@ -6,8 +6,10 @@ instruction budget.
 
     python tools/bench/mips.py [--repeats 7]
 
-Prints the median of the repeats for each interpreter and their ratio. Not a test: the
-machines are shared and noisy, so quote medians measured in one run.
+Prints the median of the repeats for the reference interpreter (``cpu.py``), the compiled
+interpreter (``fast.py`` alone) and the fast path as ``Machine.run(fast=True)`` runs it (the
+interpreter for ``tiers.TRANSLATE_AFTER`` instructions, then the translated code), and the
+ratios. Not a test: the machines are shared and noisy, so quote medians measured in one run.
 """
 from __future__ import annotations
 
@@ -15,7 +17,8 @@ import argparse
 import statistics
 import time
 
-from sigma2 import Machine, isa
+from sigma2 import Machine, isa, tiers
+from sigma2.state import MAX_BUDGET
 
 CODE, IN, K, STATE, COUNT = 0x0400, 0x50, 0x51, 0x52, 0x53
 LOOP = [isa.memory_word(isa.OP_LDA, IN), isa.memory_word(isa.OP_MUL, K), isa.shift_word("SALD", 1),
@@ -23,8 +26,16 @@ LOOP = [isa.memory_word(isa.OP_LDA, IN), isa.memory_word(isa.OP_MUL, K), isa.shi
         isa.memory_word(isa.OP_IM, COUNT), isa.memory_word(isa.OP_B, -7, relative=True)]
 
 
-def rate(fast: bool, instructions: int) -> float:
+def rate(fast: bool, instructions: int, translate_after: int = tiers.TRANSLATE_AFTER) -> float:
     """Instructions per second over a run of ``instructions`` (a multiple of the loop)."""
+    threshold, tiers.TRANSLATE_AFTER = tiers.TRANSLATE_AFTER, translate_after
+    try:
+        return _rate(fast, instructions)
+    finally:
+        tiers.TRANSLATE_AFTER = threshold
+
+
+def _rate(fast: bool, instructions: int) -> float:
     m = Machine()
     m.load_words(CODE, LOOP)
     m.mem[IN], m.mem[K] = 0x1234, 0x0CCD
@@ -42,11 +53,17 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=7)
     args = parser.parse_args()
     rate(True, len(LOOP))                            # compile / load the numba cache
+    rate(True, len(LOOP), 0)                         # translate the loop (or load it)
     reference = statistics.median(rate(False, 40_000) for _ in range(args.repeats))
-    fast = statistics.median(rate(True, 50_000_000) for _ in range(args.repeats))
-    print(f"reference cpu.py : {reference / 1e6:8.3f} M instructions/s (median of {args.repeats})")
-    print(f"fast numba       : {fast / 1e6:8.3f} M instructions/s (median of {args.repeats})")
-    print(f"ratio fast/ref   : {fast / reference:8.1f}")
+    interpreted = statistics.median(rate(True, 50_000_000, MAX_BUDGET)
+                                    for _ in range(args.repeats))
+    tiered = statistics.median(rate(True, 50_000_000) for _ in range(args.repeats))
+    n = args.repeats
+    print(f"reference cpu.py     : {reference / 1e6:9.3f} M instructions/s (median of {n})")
+    print(f"compiled interpreter : {interpreted / 1e6:9.3f} M instructions/s (median of {n})")
+    print(f"fast path (tiered)   : {tiered / 1e6:9.3f} M instructions/s (median of {n})")
+    print(f"ratios               : interpreter/reference {interpreted / reference:.0f}, "
+          f"tiered/interpreter {tiered / interpreted:.1f}")
 
 
 if __name__ == "__main__":
