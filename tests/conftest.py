@@ -1,9 +1,11 @@
-"""Shared fixtures: a machine factory that runs one instruction on either interpreter."""
+"""Shared fixtures: a machine factory that runs programs on each engine: the reference
+interpreter, the compiled interpreter, and the translated code (``sigma2.tiers`` set to
+translate from the first instruction)."""
 from __future__ import annotations
 
 import pytest
 
-from sigma2 import Machine, isa
+from sigma2 import Machine, isa, tiers
 from sigma2.isa import register_number
 
 
@@ -31,6 +33,9 @@ class Bench:
         return m
 
 
-@pytest.fixture(params=[False, True], ids=["cpu", "fast"])
-def bench(request) -> Bench:
-    return Bench(request.param)
+@pytest.fixture(params=["cpu", "fast", "translated"])
+def bench(request, monkeypatch, tmp_path) -> Bench:
+    if request.param == "translated":
+        monkeypatch.setattr(tiers, "TRANSLATE_AFTER", 0)
+        monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
+    return Bench(request.param != "cpu")
