@@ -37,6 +37,7 @@ FLIGHT_HOUR_FRAMES = 72_000
 COMPILE_SNIPPET = ("import time; t = time.perf_counter(); from sigma2 import Machine; "
                    "m = Machine(); m.mem[0] = 0x4800; m.run(max_instructions=10); "
                    "print(time.perf_counter() - t); from kss_frames import FrameLoop; "
+                   "from sigma2 import tiers; tiers.TRANSLATE_AFTER = 0; "
                    "loop = FrameLoop(seconds=10.0); t = time.perf_counter(); loop.run(); "
                    "print(time.perf_counter() - t)")
 
@@ -44,7 +45,8 @@ COMPILE_SNIPPET = ("import time; t = time.perf_counter(); from sigma2 import Mac
 def compile_seconds() -> tuple[float, float]:
     """In a fresh interpreter with empty numba and translation caches: the wall time of a
     first fast run (numba compiles the interpreter), then of a first KSS flight of 200
-    frames (numba compiles the translator's driver, LLVM the KSS code)."""
+    frames translated from its first instruction (numba compiles the translator's driver,
+    LLVM the KSS code)."""
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache, SIGMA2_TRANSLATE_DIR=cache,
                    PYTHONPATH=os.path.dirname(os.path.abspath(__file__)))
@@ -120,7 +122,7 @@ def report(r: dict) -> str:
     if r["compile_s"] is not None:
         interpreter, translation = r["compile_s"]
         lines.append(f"compile from scratch  : {interpreter:.1f} s the interpreter, then "
-                     f"{translation:.1f} s a first 200-frame KSS flight (driver + LLVM)")
+                     f"{translation:.1f} s a first 200-frame KSS flight translated (driver + LLVM)")
     m = r["machine"]
     lines.append(f"machine: {m['nproc']} x {m['cpu']}, load average {m['load_average']}")
     return "\n".join(lines)
