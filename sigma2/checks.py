@@ -156,6 +156,8 @@ def word_array(values, what: str) -> np.ndarray:
     """``values`` (an int, or an array or nested lists of ints, any shape and length) as uint16
     words, each 0..65535."""
     array = integers(values, what, None)
+    if array.dtype == np.uint16:            # words already (the machine's own): nothing to check
+        return array.copy()
     bad = np.flatnonzero((array < 0) | (array > WORD_MAX))
     if len(bad):
         raise ArgumentError(f"{what} must hold words, {WORDS_RANGE}, not "
