@@ -27,6 +27,7 @@ from numba import njit
 from sigma2 import alu, fast, isa
 
 MEMORY = isa.MEMORY_WORDS
+fast.KernelStampedLocator.register(__file__, fast, alu, isa)    # _entries inlines fast._decode
 _KINDS, _CYCLES = fast.TABLES[0], fast.TABLES[1]
 
 

@@ -10,7 +10,8 @@ indicators and counters are local variables, written back on every return. The t
 model change may touch (class kinds and cycles, branch predicates, shift types) come from
 ``isa.py`` as arguments; the fixed encoding constants are globals; the on-disk cache
 (``cache=True``) is stamped with the contents of ``alu.py`` and ``isa.py`` too
-(``KernelStampedLocator``), so it never runs a stale copy of them.
+(``KernelStampedLocator``, which ``blocks.py`` and ``translate.py`` use as well), so it never
+runs a stale copy of them.
 
 The loop body is written once, inside ``_run``: numba's inliner keeps reference counting on the
 arrays of an inlined multi-branch step function, which made a shared ``_step`` kernel 10x slower.
@@ -47,24 +48,31 @@ CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl   # numba
 
 
 class KernelStampedLocator(caching._CacheLocator):
-    """Numba's cache of this file's functions, stamped also with the contents of ``alu.py`` and
-    ``isa.py``: their code is compiled into ours, and numba stamps a cache with its own file
-    only, so an edited kernel would otherwise run stale from the cache."""
+    """Numba's cache of the functions of a registered file (``SOURCES``: the file -> the other
+    files whose code is compiled into its functions), stamped also with the contents of those:
+    numba stamps a cache with its own file only, so an edited kernel (``alu.py``, ``isa.py``)
+    or callee (this loop, called from ``translate.py``) would otherwise run stale from it."""
 
-    SOURCES = (Path(alu.__file__), Path(isa.__file__))
+    SOURCES: dict[Path, tuple[Path, ...]] = {}
     INNER = tuple(CACHE_IMPL._locator_classes)
 
-    def __init__(self, inner):
-        self._inner = inner
+    def __init__(self, inner, sources: tuple[Path, ...]):
+        self._inner, self._sources = inner, sources
+
+    @classmethod
+    def register(cls, file: str, *modules) -> None:
+        """Stamp the cache of ``file``'s compiled functions with these modules' sources."""
+        cls.SOURCES[Path(file).resolve()] = tuple(Path(m.__file__) for m in modules)
 
     @classmethod
     def from_function(cls, py_func, py_file):
-        if Path(py_file).resolve() != Path(__file__).resolve():
+        sources = cls.SOURCES.get(Path(py_file).resolve())
+        if sources is None:
             return None
         for locator_class in cls.INNER:
             inner = locator_class.from_function(py_func, py_file)
             if inner is not None:
-                return cls(inner)
+                return cls(inner, sources)
         return None
 
     def get_cache_path(self):
@@ -74,11 +82,12 @@ class KernelStampedLocator(caching._CacheLocator):
         return self._inner.get_disambiguator()
 
     def get_source_stamp(self):
-        contents = b"".join(path.read_bytes() for path in self.SOURCES)
+        contents = b"".join(path.read_bytes() for path in self._sources)
         return self._inner.get_source_stamp(), hashlib.sha256(contents).hexdigest()
 
 
 CACHE_IMPL._locator_classes.insert(0, KernelStampedLocator)
+KernelStampedLocator.register(__file__, alu, isa)
 
 # The shared kernels, made callable from compiled code and inlined into the loop.
 for _kernel in (isa.signed, isa.sext9, alu.direct_base, alu.post_index, alu.add16, alu.compare,

@@ -35,7 +35,7 @@ from numba import njit
 from numba.core import types
 from numba.extending import intrinsic
 
-from sigma2 import blocks, codegen, fast, isa
+from sigma2 import alu, blocks, codegen, fast, isa
 from sigma2.state import N_COUNTERS, MachineState
 
 MEMORY = blocks.MEMORY
@@ -223,6 +223,7 @@ def _stale(addresses, block_at, valid):
 
 
 _INTERPRET = fast.LOOPS[0]
+fast.KernelStampedLocator.register(__file__, fast, alu, isa, codegen)   # compiled into _fly
 
 
 @njit(cache=True)

@@ -1,7 +1,8 @@
 """fast.py never runs stale code.
 
 - Its on-disk numba cache: the stamp covers alu.py and isa.py (the code compiled into the
-  loop), not only fast.py itself (fast.py module docstring).
+  loop), not only fast.py itself (fast.py module docstring); so do those of blocks.py and
+  translate.py, which compile fast.py's code in.
 - Its decode cache: self-modifying code (ISA.md 5: an instruction is fetched from memory when it
   executes) through ``Machine.run`` and ``frames.run_frames``, on both interpreters, with the
   results worked out by hand.
@@ -24,23 +25,32 @@ class Inner:
         return "fast.py stamp"
 
 
-def test_the_stamp_changes_with_a_kernel_source(tmp_path, monkeypatch):
+def test_the_stamp_changes_with_a_kernel_source(tmp_path):
     kernel = tmp_path / "alu.py"
     kernel.write_text("def divide(): pass\n")
-    monkeypatch.setattr(fast.KernelStampedLocator, "SOURCES", (kernel, Path(isa.__file__)))
-    locator = fast.KernelStampedLocator(Inner())
+    locator = fast.KernelStampedLocator(Inner(), (kernel, Path(isa.__file__)))
     before = locator.get_source_stamp()
     kernel.write_text("def divide(): return 1\n")
     after = locator.get_source_stamp()
     assert before[0] == after[0] == "fast.py stamp" and before != after
 
 
-def test_the_locator_serves_fast_py_and_covers_both_sources():
-    assert set(fast.KernelStampedLocator.SOURCES) == {Path(alu.__file__), Path(isa.__file__)}
+def test_the_locator_serves_the_compiled_files_and_covers_what_they_compile_in():
+    """fast.py's loop compiles alu.py and isa.py in; blocks.py's decoder fast.py's; the
+    translator's driver fast.py's loop and codegen.py's layout."""
+    from sigma2 import blocks, translate
+    sources = {path.name: {p.name for p in paths}
+               for path, paths in fast.KernelStampedLocator.SOURCES.items()}
+    assert sources["fast.py"] == {"alu.py", "isa.py"}
+    assert sources["blocks.py"] == {"fast.py", "alu.py", "isa.py"}
+    assert sources["translate.py"] == {"fast.py", "alu.py", "isa.py", "codegen.py"}
     assert fast.KernelStampedLocator in fast.CACHE_IMPL._locator_classes
     assert fast.KernelStampedLocator.from_function(alu.add16, alu.__file__) is None
-    locator = fast.KernelStampedLocator.from_function(fast.LOOPS[False].py_func, fast.__file__)
-    assert locator is not None and Path(locator.get_cache_path()).is_dir()
+    for function, file in ((fast.LOOPS[False].py_func, fast.__file__),
+                           (blocks._entries.py_func, blocks.__file__),
+                           (translate._fly.py_func, translate.__file__)):
+        locator = fast.KernelStampedLocator.from_function(function, file)
+        assert locator is not None and Path(locator.get_cache_path()).is_dir()
 
 
 # ---------------------------------------------------------------- the decode cache
