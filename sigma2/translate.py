@@ -39,7 +39,7 @@ from sigma2 import alu, blocks, codegen, fast, isa
 from sigma2.state import N_COUNTERS, MachineState
 
 MEMORY = blocks.MEMORY
-ST_P, ST_EXECUTED, ST_LIMIT, ST_ROW = 0, codegen.EXECUTED, codegen.LIMIT, codegen.ROW
+ST_EXECUTED, ST_LIMIT, ST_ROW = codegen.EXECUTED, codegen.LIMIT, codegen.ROW
 ST_REGISTERS = (isa.P, isa.L, isa.T, isa.X1, isa.X2, isa.E, isa.A)
 """``state[0..6]``: these machine registers (``codegen.STATE`` order); ``state[7..8]``: OV, C."""
 
