@@ -43,6 +43,8 @@ EXECUTED, LIMIT, ROW = len(STATE), len(STATE) + 1, len(STATE) + 2
 STATE_WORDS = ROW + 1
 AT_END, NO_BLOCK, CODE_STORE = range(3)
 FUNCTION = "run_blocks"
+ADDRESSED = frozenset(c.op for c in isa.CLASSES if c.kind in (isa.KIND_MEMORY, isa.KIND_JUMP))
+"""The handlers with an operand address (the memory-reference classes and B)."""
 REGISTER_NAMES = {isa.A: "a", isa.E: "e", isa.X1: "x1", isa.X2: "x2", isa.T: "t", isa.L: "l"}
 """COPY operand registers held in a variable (Z reads 0, P reads P_instr + 1)."""
 N_INSTR, N_CYCLES, N_MUL, N_DIV, N_SHIFT = (fast.N_INSTR, fast.N_CYCLES, fast.N_MUL,
@@ -344,7 +346,7 @@ class _Blocks:
     def _address(self, q: int, d: blocks.Decoded) -> ir.Value | None:
         """The operand address (ISA.md 3), folded where it is static."""
         f, w = self.f, d.word
-        if d.handler not in fast_memory_handlers():
+        if d.handler not in ADDRESSED:
             return None
         if d.amode == fast.AM_STATIC:
             return _c(d.field)
@@ -454,11 +456,6 @@ class _Blocks:
         if number in REGISTER_NAMES:
             return self.f.get(REGISTER_NAMES[number])
         return _c(0)
-
-
-def fast_memory_handlers() -> frozenset[int]:
-    """The handlers with an operand address (memory-reference classes and B)."""
-    return frozenset(c.op for c in isa.CLASSES if c.kind in (isa.KIND_MEMORY, isa.KIND_JUMP))
 
 
 REGION_BLOCKS = 64
