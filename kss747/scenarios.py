@@ -136,8 +136,9 @@ def check_seconds(seconds: float) -> float:
 # ------------------------------------------------------------------------------------------------
 
 OVERSAMPLE = 10
-"""Fine steps per frame on which a kinematic motion is prescribed (psi and speeds are
-integrated there by the trapezoidal rule; every other quantity is analytic)."""
+"""Fine steps per frame on which a kinematic motion is prescribed: psi and speeds are
+integrated there by the trapezoidal rule; every other quantity is analytic, a function of one
+instant, so the scenarios compute it at the frames only (``at_frames``, ``derive_frames``)."""
 CENTROID_X = 25.9
 """m, the motion-system centroid ahead of the c.g. (Appendix A: KUBC = 25.9 / 10); the
 ``fx_pilot``.. histories are the specific force at that point."""
@@ -147,7 +148,8 @@ STANDSTILL = 0.01
 
 @dataclass(frozen=True)
 class Motion:
-    """A prescribed rigid-body motion on the fine grid ``t`` (s), arrays (3, n):
+    """A prescribed rigid-body motion on the grid ``t`` (s): the fine grid (``derive``) or its
+    frames (``derive_frames``); arrays (3, n):
     ``euler`` (phi, theta, psi) rad and its first and second time derivatives; ``vel`` and
     ``acc``: c.g. velocity (m/s) and acceleration (m/s^2) in earth axes (x north, y east,
     z down); ``on_ground`` bool[n]."""
@@ -166,6 +168,12 @@ def fine_times(seconds: float) -> np.ndarray:
     frame, frame k at index k*OVERSAMPLE."""
     n = len(frame_times(check_seconds(seconds))) * OVERSAMPLE
     return np.arange(n) * (FRAME_S / OVERSAMPLE)
+
+
+def at_frames(fine) -> np.ndarray:
+    """The frame samples (index k*OVERSAMPLE, along the last axis) of a fine-grid array, as a
+    contiguous copy (so that each numpy kernel runs on them exactly as on the fine grid)."""
+    return np.ascontiguousarray(np.asarray(fine)[..., ::OVERSAMPLE])
 
 
 def integral(rate: np.ndarray, t: np.ndarray, start: float = 0.0) -> np.ndarray:
@@ -220,7 +228,17 @@ def body_rates(euler, euler_d, euler_dd) -> tuple[np.ndarray, np.ndarray]:
 
 def derive(motion: Motion, *, freeze=None, return_to_ground=None, bumps=None,
            meta: Mapping[str, object] | None = None) -> History:
-    """Every program input of one motion, sampled at the frames (fine index k*OVERSAMPLE).
+    """Every program input of one motion on the fine grid, sampled at the frames (fine index
+    k*OVERSAMPLE): ``derive_frames`` of its arrays ``at_frames``."""
+    return derive_frames(Motion(*(at_frames(getattr(motion, f.name)) for f in fields(Motion))),
+                         freeze=freeze, return_to_ground=return_to_ground, bumps=bumps,
+                         meta=meta)
+
+
+def derive_frames(motion: Motion, *, freeze=None, return_to_ground=None, bumps=None,
+                  meta: Mapping[str, object] | None = None) -> History:
+    """Every program input of one motion given at the frames (``motion.t``: the frame samples
+    of the fine grid, ``at_frames``).
 
     Body rates and angular accelerations from the Euler angles (exact inverse kinematics).
     The program's accelerations (Appendix A): UBD = u' - r v (= a_x - q w: Appendix A leaves
@@ -232,11 +250,6 @@ def derive(motion: Motion, *, freeze=None, return_to_ground=None, bumps=None,
     ``fx_pilot``.. is the specific force (acceleration minus gravity) at ``CENTROID_X``.
     ``freeze``, ``return_to_ground``, ``bumps`` (m): per frame, default False / 0.
     """
-    k = np.arange(0, len(motion.t), OVERSAMPLE)
-    # every quantity below is a function of one instant: compute it at the frames only
-    # (contiguous copies, so each numpy kernel runs exactly as it would on the fine grid)
-    motion = Motion(*(np.ascontiguousarray(np.asarray(getattr(motion, f.name))[..., k])
-                      for f in fields(Motion)))
     rates, rates_d = body_rates(motion.euler, motion.euler_d, motion.euler_dd)
     rot = rotation_matrices(motion.euler[2], motion.euler[1], motion.euler[0])  # body -> earth
     vb = np.einsum("nji,jn->in", rot, motion.vel)
@@ -264,7 +277,7 @@ def derive(motion: Motion, *, freeze=None, return_to_ground=None, bumps=None,
           "VSNRB": np.sin(phi), "VPR": q, "VHR": r, "VRR": p,
           "VPRD": rates_d[1], "VHRD": rates_d[2], "VRRD": rates_d[0]}
     si = {key: si[key].copy() for key in INPUT_SYMBOLS if key != "BUMPS"}  # own arrays
-    frames = len(k)
+    frames = len(motion.t)
     si["BUMPS"] = np.zeros(frames) if bumps is None else np.asarray(bumps, float)
     ground_speed = np.linalg.norm(motion.vel[:2], axis=0)
     discretes = {
@@ -296,20 +309,29 @@ def _still(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return z, z.copy(), z.copy()
 
 
-def _level_flight(t, speed, theta, phi=None, on_ground=False) -> Motion:
-    """Level flight (or ground roll) at constant ``speed`` (m/s) and pitch ``theta``; with a
-    bank history ``phi`` = (phi, phi', phi'') the heading turns at g tan(phi) / V (coordinated)."""
-    euler, euler_d, euler_dd = _still(t)
+def _grids(seconds: float) -> tuple[np.ndarray, np.ndarray]:
+    """The fine grid of a run of ``seconds`` (``fine_times``) and its frames (``at_frames``)."""
+    t = fine_times(seconds)
+    return t, at_frames(t)
+
+
+def _level_flight(t, tf, speed, theta, bank=None, on_ground=False) -> Motion:
+    """Level flight (or ground roll) at constant ``speed`` (m/s) and pitch ``theta``, at the
+    frames ``tf`` of the fine grid ``t``; with a bank history ``bank(t)`` = (phi, phi', phi'')
+    the heading turns at g tan(phi) / V (coordinated; psi integrated on the fine grid)."""
+    euler, euler_d, euler_dd = _still(tf)
     euler[1] = theta
-    if phi is not None:
+    if bank is not None:
+        phi = bank(tf)
         euler[0], euler_d[0], euler_dd[0] = phi
-        euler_d[2] = G * np.tan(phi[0]) / speed
+        psi_d = G * np.tan(bank(t)[0]) / speed
+        euler_d[2] = at_frames(psi_d)
         euler_dd[2] = G * phi[1] / (np.cos(phi[0]) ** 2 * speed)
-        euler[2] = integral(euler_d[2], t)
+        euler[2] = at_frames(integral(psi_d, t))
     psi_d, cos_psi, sin_psi = euler_d[2], np.cos(euler[2]), np.sin(euler[2])
-    vel = np.stack([speed * cos_psi, speed * sin_psi, np.zeros_like(t)])
-    acc = np.stack([-speed * psi_d * sin_psi, speed * psi_d * cos_psi, np.zeros_like(t)])
-    return Motion(t, euler, euler_d, euler_dd, vel, acc, np.full(len(t), on_ground))
+    vel = np.stack([speed * cos_psi, speed * sin_psi, np.zeros_like(tf)])
+    acc = np.stack([-speed * psi_d * sin_psi, speed * psi_d * cos_psi, np.zeros_like(tf)])
+    return Motion(tf, euler, euler_d, euler_dd, vel, acc, np.full(len(tf), on_ground))
 
 
 def _frames_between(seconds: float, start: float, stop: float) -> np.ndarray:
@@ -319,11 +341,11 @@ def _frames_between(seconds: float, start: float, stop: float) -> np.ndarray:
 
 def rest(seconds: float) -> History:
     """On the ground, standing still: every analogue input 0 (cosines 1)."""
-    t = fine_times(seconds)
-    euler, d, dd = _still(t)
-    z = np.zeros((3, len(t)))
-    return derive(Motion(t, euler, d, dd, z, z.copy(), np.ones(len(t), bool)),
-                  meta={"scenario": "rest"})
+    tf = _grids(seconds)[1]
+    euler, d, dd = _still(tf)
+    z = np.zeros((3, len(tf)))
+    return derive_frames(Motion(tf, euler, d, dd, z, z.copy(), np.ones(len(tf), bool)),
+                         meta={"scenario": "rest"})
 
 
 SURGE = {"start": 2.0, "acceleration": 2.0}
@@ -333,26 +355,26 @@ def surge_step(seconds: float) -> History:
     """On the ground, at rest until 2 s, then a sustained 2 m/s^2 forward ground acceleration
     (u' = 2, level, no rotation: MFXWB = 2/g). The speed is not an input of the program, so the
     step is held for any duration (the ground speed is non-zero from the first frame after 2 s)."""
-    t = fine_times(seconds)
-    euler, d, dd = _still(t)
+    t, tf = _grids(seconds)
+    euler, d, dd = _still(tf)
     a = SURGE["acceleration"] * after(t, SURGE["start"])
-    acc = np.stack([a, 0 * t, 0 * t])
-    vel = np.stack([integral(a, t), 0 * t, 0 * t])
-    return derive(Motion(t, euler, d, dd, vel, acc, np.ones(len(t), bool)),
-                  meta={"scenario": "surge-step", **SURGE})
+    acc = np.stack([at_frames(a), 0 * tf, 0 * tf])
+    vel = np.stack([at_frames(integral(a, t)), 0 * tf, 0 * tf])
+    return derive_frames(Motion(tf, euler, d, dd, vel, acc, np.ones(len(tf), bool)),
+                         meta={"scenario": "surge-step", **SURGE})
 
 
 def heave_step(seconds: float) -> History:
     """In the air, level at 100 m/s and 3 deg pitch; from 2 s to 7 s an upward c.g.
     acceleration of 1 m/s^2 (a 5 s step), then a steady 5 m/s climb (alpha follows)."""
-    t = fine_times(seconds)
-    m = _level_flight(t, 100.0, 3 * DEG)
+    t, tf = _grids(seconds)
+    m = _level_flight(t, tf, 100.0, 3 * DEG)
     up = -1.0 * (after(t, 2.0) & ~after(t, 7.0))
     acc = m.acc.copy()
     vel = m.vel.copy()
-    acc[2], vel[2] = up, integral(up, t)
-    return derive(Motion(t, m.euler, m.euler_d, m.euler_dd, vel, acc, m.on_ground),
-                  meta={"scenario": "heave-step"})
+    acc[2], vel[2] = at_frames(up), at_frames(integral(up, t))
+    return derive_frames(Motion(tf, m.euler, m.euler_d, m.euler_dd, vel, acc, m.on_ground),
+                         meta={"scenario": "heave-step"})
 
 
 AILERON = {"speed": 130.0, "theta": 2.5 * DEG, "rate": 5 * DEG, "start": 1.0, "neutral": 6.0,
@@ -361,12 +383,18 @@ AILERON = {"speed": 130.0, "theta": 2.5 * DEG, "rate": 5 * DEG, "start": 1.0, "n
 (first order, tau 0.3 s); aileron neutral at 6 s; then a steady 25 deg coordinated turn."""
 
 
-def _aileron_motion(t: np.ndarray) -> Motion:
+def _aileron_bank(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(phi, phi', phi'') of the Fig. 1 roll on the grid ``t``."""
     a = AILERON
     on = lag_integral(t, a["start"], a["tau"])
     off = lag_integral(t, a["neutral"], a["tau"])
-    phi = tuple(a["rate"] * (x - y) for x, y in zip(on, off))
-    return _level_flight(t, a["speed"], a["theta"], phi)
+    return tuple(a["rate"] * (x - y) for x, y in zip(on, off))
+
+
+def _aileron_motion(t: np.ndarray, tf: np.ndarray) -> Motion:
+    """The Fig. 1 motion at the frames ``tf`` of the fine grid ``t``."""
+    a = AILERON
+    return _level_flight(t, tf, a["speed"], a["theta"], _aileron_bank)
 
 
 def aileron_step(seconds: float) -> History:
@@ -374,8 +402,8 @@ def aileron_step(seconds: float) -> History:
     1 s rolls the aircraft at a rate that becomes constant (5 deg/s) in about 1 s; aileron
     neutral at 6 s (the rate decays as it rose); the 25 deg bank is then held in a coordinated
     turn (heading rate g tan(phi) / V)."""
-    return derive(_aileron_motion(fine_times(seconds)),
-                  meta={"scenario": "aileron-step", **AILERON})
+    return derive_frames(_aileron_motion(*_grids(seconds)),
+                         meta={"scenario": "aileron-step", **AILERON})
 
 
 LIFTOFF = {"speed": 60.0, "acceleration": 2.0, "rotate": 4.0, "liftoff": 7.0}
@@ -385,21 +413,21 @@ def liftoff(seconds: float) -> History:
     """Ground roll from 60 m/s at 2 m/s^2; rotation at 4 s (pitch rate 2.5 deg/s for 3 s,
     first order, tau 0.3 s); lift-off at 7 s (on-ground flag off), an upward acceleration of
     1.5 m/s^2 for 3 s (then a steady climb); the forward acceleration decays with 10 s."""
-    t = fine_times(seconds)
+    t, tf = _grids(seconds)
     c = LIFTOFF
-    euler, euler_d, euler_dd = _still(t)
-    on = lag_integral(t, c["rotate"], 0.3)
-    off = lag_integral(t, c["liftoff"], 0.3)
+    euler, euler_d, euler_dd = _still(tf)
+    on = lag_integral(tf, c["rotate"], 0.3)
+    off = lag_integral(tf, c["liftoff"], 0.3)
     rate = 2.5 * DEG
     euler[1], euler_d[1], euler_dd[1] = (rate * (x - y) for x, y in zip(on, off))
     airborne = after(t, c["liftoff"])
     decay = np.exp(-np.clip(t - c["liftoff"], 0, None) / 10.0)
     ax = c["acceleration"] * np.where(airborne, decay, 1.0)
     az = -1.5 * (airborne & ~after(t, c["liftoff"] + 3.0))
-    vel = np.stack([integral(ax, t, c["speed"]), 0 * t, integral(az, t)])
-    acc = np.stack([ax, 0 * t, az])
-    return derive(Motion(t, euler, euler_d, euler_dd, vel, acc, ~airborne),
-                  meta={"scenario": "liftoff", **LIFTOFF})
+    vel = np.stack([at_frames(integral(ax, t, c["speed"])), 0 * tf, at_frames(integral(az, t))])
+    acc = np.stack([at_frames(ax), 0 * tf, at_frames(az)])
+    return derive_frames(Motion(tf, euler, euler_d, euler_dd, vel, acc, ~at_frames(airborne)),
+                         meta={"scenario": "liftoff", **LIFTOFF})
 
 
 TOUCHDOWN = {"speed": 70.0, "sink": 2.0, "theta": 2 * DEG, "touchdown": 3.0, "arrest": 0.5,
@@ -411,22 +439,22 @@ def touchdown_step(seconds: float) -> History:
     the sink is arrested in 0.5 s (a 4 m/s^2 upward step), the nose is lowered from 3.5 s
     (1 deg/s for 2 s) and the brakes decelerate the roll at 2.5 m/s^2 from 4 s to standstill
     (28 s later; then the ground speed is zero)."""
-    t = fine_times(seconds)
+    t, tf = _grids(seconds)
     c = TOUCHDOWN
-    euler, euler_d, euler_dd = _still(t)
-    on = lag_integral(t, 3.5, 0.3)
-    off = lag_integral(t, 5.5, 0.3)
+    euler, euler_d, euler_dd = _still(tf)
+    on = lag_integral(tf, 3.5, 0.3)
+    off = lag_integral(tf, 5.5, 0.3)
     euler[1], euler_d[1], euler_dd[1] = (-1 * DEG * (x - y) for x, y in zip(on, off))
     euler[1] += c["theta"]
     t_td = c["touchdown"]
     az = -c["sink"] / c["arrest"] * (after(t, t_td) & ~after(t, t_td + c["arrest"]))
     stop = 4.0 + c["speed"] / c["brake"]
     ax = -c["brake"] * (after(t, 4.0) & ~after(t, stop))
-    vel = np.stack([np.maximum(integral(ax, t, c["speed"]), 0.0), 0 * t,
-                    np.maximum(integral(az, t, c["sink"]), 0.0)])
-    acc = np.stack([ax, 0 * t, az])
-    return derive(Motion(t, euler, euler_d, euler_dd, vel, acc, after(t, t_td)),
-                  meta={"scenario": "touchdown-step", **TOUCHDOWN})
+    vel = np.stack([np.maximum(at_frames(integral(ax, t, c["speed"])), 0.0), 0 * tf,
+                    np.maximum(at_frames(integral(az, t, c["sink"])), 0.0)])
+    acc = np.stack([at_frames(ax), 0 * tf, at_frames(az)])
+    return derive_frames(Motion(tf, euler, euler_d, euler_dd, vel, acc, after(tf, t_td)),
+                         meta={"scenario": "touchdown-step", **TOUCHDOWN})
 
 
 FREEZE = {"start": 3.0, "stop": 5.0}
@@ -435,9 +463,9 @@ FREEZE = {"start": 3.0, "stop": 5.0}
 def freeze(seconds: float) -> History:
     """The aileron-step motion with flight freeze (ACTFLG04 = 0880) from 3 s to 5 s; the
     inputs go on changing during the freeze, so that holding them is the program's doing."""
-    return derive(_aileron_motion(fine_times(seconds)),
-                  freeze=_frames_between(seconds, FREEZE["start"], FREEZE["stop"]),
-                  meta={"scenario": "freeze", **FREEZE})
+    return derive_frames(_aileron_motion(*_grids(seconds)),
+                         freeze=_frames_between(seconds, FREEZE["start"], FREEZE["stop"]),
+                         meta={"scenario": "freeze", **FREEZE})
 
 
 RETURN = {"press": 8.0, "release": 8.5}
@@ -447,13 +475,14 @@ def return_to_ground(seconds: float) -> History:
     """The aileron-step motion until 8 s; then the instructor's return-to-ground button
     (DISOP075 bit 12 = 0) for 10 frames, and the flight program puts the aircraft on the ground
     at rest from 8 s on (every input 0, on ground, ground speed zero)."""
-    t = fine_times(seconds)
-    m = _aileron_motion(t)
-    flying = ~after(t, RETURN["press"])
+    t, tf = _grids(seconds)
+    m = _aileron_motion(t, tf)
+    flying = ~after(tf, RETURN["press"])
     keep = [np.where(flying, x, 0.0) for x in (m.euler, m.euler_d, m.euler_dd, m.vel, m.acc)]
-    return derive(Motion(t, *keep, ~flying),
-                  return_to_ground=_frames_between(seconds, RETURN["press"], RETURN["release"]),
-                  meta={"scenario": "return-to-ground", **RETURN})
+    return derive_frames(Motion(tf, *keep, ~flying),
+                         return_to_ground=_frames_between(seconds, RETURN["press"],
+                                                          RETURN["release"]),
+                         meta={"scenario": "return-to-ground", **RETURN})
 
 
 KINEMATIC: dict[str, Scenario] = {
