@@ -409,7 +409,7 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
                              fast=fast, progress=progress, profile=profile)
     recorded = run.recorded
     out_words = {s: recorded[:, i] for i, s in enumerate(V.RECORDED)}
-    si = {s: V.to_si(s, w) for s, w in out_words.items()}
+    si = V.columns_to_si(V.RECORDED, recorded)
     poses = motion_poses(si)
     geometry = pf.default_geometry()
     limits = pf.check_limits(poses, geometry=geometry)   # its lengths are leg_lengths(poses)

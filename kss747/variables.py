@@ -287,8 +287,19 @@ def signed(words) -> np.ndarray:
 
 def to_si(symbol: str, words) -> np.ndarray:
     """Words of ``symbol`` -> float64 SI values (``count``/``flag``/``bits``: the integer)."""
-    v = variable(symbol)
-    w = checks.word_array(words, f"{symbol} words")
+    return _scaled(variable(symbol), checks.word_array(words, f"{symbol} words"))
+
+
+def columns_to_si(symbols, words: np.ndarray) -> dict[str, np.ndarray]:
+    """uint16[F, n] words, column i of ``symbols[i]`` (a frame runner's record) -> {symbol:
+    float64[F]}: ``to_si`` of each column, from one transposed copy instead of n strided ones
+    (for the harness's own record: no argument checks)."""
+    rows = np.ascontiguousarray(words.T)
+    return {s: _scaled(variable(s), rows[i]) for i, s in enumerate(symbols)}
+
+
+def _scaled(v: Variable, w: np.ndarray) -> np.ndarray:
+    """Checked uint16 words of ``v`` -> float64 SI values."""
     if v.kind == "low":
         return w.astype(np.float64) * v.lsb
     if v.kind == "bits":

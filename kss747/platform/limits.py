@@ -199,16 +199,24 @@ def check_limits(poses: Any, dt: float = FRAME_S, geometry: Geometry | None = No
         ("acceleration", acc, -lim.acceleration, lim.acceleration, AXES),
         ("jerk", jerk, -lim.jerk, lim.jerk, AXES),
     ]
-    found = []  # (frame, check index, column, value, limit)
+    found = []  # per mask over its bound: (frames, check index, columns, values, limits)
     for ci, (_, values, low, high, _) in enumerate(rules):
         with np.errstate(invalid="ignore"):
             below, above = values < low, values > high
         for mask, bound in ((below, low), (above, high)):
-            frames, cols = np.nonzero(mask)
-            found += [(f, ci, c, values[f, c], bound[c]) for f, c in zip(frames, cols)]
-    found.sort(key=lambda v: (v[0], v[1], v[2]))
-    violations = tuple(Violation(int(f), float(time[f]), rules[ci][0], rules[ci][4][c],
-                                 float(v), float(b)) for f, ci, c, v, b in found)
+            if mask.any():
+                frames, cols = np.nonzero(mask)
+                found.append((frames, np.full(len(frames), ci), cols, values[frames, cols],
+                              bound[cols]))
+    if found:
+        frames, ci, cols, over, bound = (np.concatenate(a) for a in zip(*found))
+    else:
+        frames = ci = cols = np.zeros(0, np.int64)
+        over = bound = np.zeros(0)
+    order = np.lexsort((cols, ci, frames))    # stable: frame, check, column, then mask order
+    violations = tuple(
+        Violation(f, t, rules[i][0], rules[i][4][c], v, b) for f, t, i, c, v, b in zip(
+            *(a[order].tolist() for a in (frames, time[frames], ci, cols, over, bound))))
     status = np.full(n, "ok", dtype="<U4")
-    status[[v.frame for v in violations]] = "over"
+    status[frames] = "over"
     return LimitReport(time, status, violations, lengths, speeds, vel, acc, jerk)
