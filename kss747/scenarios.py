@@ -187,17 +187,25 @@ def after(t: np.ndarray, t0: float) -> np.ndarray:
     return t >= t0 - 1e-9
 
 
+def _lag(t: np.ndarray, t0: float, tau: float, n: int):
+    """(t >= t0, t - t0, the first ``n`` of ``lag``'s (g, g', g''))."""
+    on, since = after(t, t0), t - t0
+    e = np.where(on, np.exp(np.clip(since, 0, None) / -tau), 1.0)   # (-x)/tau = x/(-tau)
+    parts = (lambda: 1 - e, lambda: e / tau, lambda: -e / tau**2)[:n]
+    return on, since, [np.where(on, part(), 0.0) for part in parts]
+
+
 def lag(t: np.ndarray, t0: float, tau: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A first-order step response from t0: (g, g', g'') with g = 1 - exp(-(t - t0)/tau)."""
-    on = after(t, t0)
-    e = np.where(on, np.exp(-np.clip(t - t0, 0, None) / tau), 1.0)
-    return np.where(on, 1 - e, 0.0), np.where(on, e / tau, 0.0), np.where(on, -e / tau**2, 0.0)
+    return tuple(_lag(t, t0, tau, 3)[2])
 
 
-def lag_integral(t: np.ndarray, t0: float, tau: float):
-    """The integral of ``lag`` and its two derivatives: (G, g, g')."""
-    g, gd, _ = lag(t, t0, tau)
-    return np.where(after(t, t0), (t - t0) - tau * g, 0.0), g, gd
+def lag_integral(t: np.ndarray, t0: float, tau: float, derivatives: bool = True):
+    """The integral of ``lag`` and its two derivatives: (G, g, g'); without ``derivatives``
+    (G,) alone."""
+    on, since, (g, *gd) = _lag(t, t0, tau, 2 if derivatives else 1)
+    integral_ = np.where(on, since - tau * g, 0.0)
+    return (integral_, g, *gd) if derivatives else (integral_,)
 
 
 def wind_to_body(alpha: np.ndarray, beta: np.ndarray) -> np.ndarray:
@@ -318,13 +326,14 @@ def _grids(seconds: float) -> tuple[np.ndarray, np.ndarray]:
 def _level_flight(t, tf, speed, theta, bank=None, on_ground=False) -> Motion:
     """Level flight (or ground roll) at constant ``speed`` (m/s) and pitch ``theta``, at the
     frames ``tf`` of the fine grid ``t``; with a bank history ``bank(t)`` = (phi, phi', phi'')
-    the heading turns at g tan(phi) / V (coordinated; psi integrated on the fine grid)."""
+    (``bank(t, False)`` = (phi,)) the heading turns at g tan(phi) / V (coordinated; psi
+    integrated on the fine grid)."""
     euler, euler_d, euler_dd = _still(tf)
     euler[1] = theta
     if bank is not None:
         phi = bank(tf)
         euler[0], euler_d[0], euler_dd[0] = phi
-        psi_d = G * np.tan(bank(t)[0]) / speed
+        psi_d = G * np.tan(bank(t, False)[0]) / speed
         euler_d[2] = at_frames(psi_d)
         euler_dd[2] = G * phi[1] / (np.cos(phi[0]) ** 2 * speed)
         euler[2] = at_frames(integral(psi_d, t))
@@ -383,11 +392,12 @@ AILERON = {"speed": 130.0, "theta": 2.5 * DEG, "rate": 5 * DEG, "start": 1.0, "n
 (first order, tau 0.3 s); aileron neutral at 6 s; then a steady 25 deg coordinated turn."""
 
 
-def _aileron_bank(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(phi, phi', phi'') of the Fig. 1 roll on the grid ``t``."""
+def _aileron_bank(t: np.ndarray, derivatives: bool = True) -> tuple[np.ndarray, ...]:
+    """(phi, phi', phi'') of the Fig. 1 roll on the grid ``t``; (phi,) without
+    ``derivatives``."""
     a = AILERON
-    on = lag_integral(t, a["start"], a["tau"])
-    off = lag_integral(t, a["neutral"], a["tau"])
+    on = lag_integral(t, a["start"], a["tau"], derivatives)
+    off = lag_integral(t, a["neutral"], a["tau"], derivatives)
     return tuple(a["rate"] * (x - y) for x, y in zip(on, off))
 
 
