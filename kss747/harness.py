@@ -384,6 +384,8 @@ def fly_words(addresses, words, record, *, image: KssImage | None = None, fast: 
             raise exc.in_frame(exc.frame + first) from None
         if progress:
             progress(min(first + step, frames))
+    if len(runs) == 1:
+        return machine, runs[0]
     return machine, FrameRun(np.concatenate([r.recorded for r in runs]),
                              np.concatenate([r.counts for r in runs]),
                              runs[0].range_names, frames)

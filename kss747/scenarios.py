@@ -187,10 +187,16 @@ def after(t: np.ndarray, t0: float) -> np.ndarray:
     return t >= t0 - 1e-9
 
 
+EXP_UNDERFLOW = -1000.0
+"""exp(x) of a float64 below this is 0.0 (the exact value is below 1e-434, the least subnormal
+is 4.9e-324), so ``lag`` does not compute it: numpy's exp is slow where it underflows."""
+
+
 def _lag(t: np.ndarray, t0: float, tau: float, n: int):
     """(t >= t0, t - t0, the first ``n`` of ``lag``'s (g, g', g''))."""
     on, since = after(t, t0), t - t0
-    e = np.where(on, np.exp(np.clip(since, 0, None) / -tau), 1.0)   # (-x)/tau = x/(-tau)
+    x = np.clip(since, 0, None) / -tau                              # (-x)/tau = x/(-tau)
+    e = np.where(on, np.exp(x, out=np.zeros_like(x), where=x >= EXP_UNDERFLOW), 1.0)
     parts = (lambda: 1 - e, lambda: e / tau, lambda: -e / tau**2)[:n]
     return on, since, [np.where(on, part(), 0.0) for part in parts]
 

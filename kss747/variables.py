@@ -294,8 +294,15 @@ def columns_to_si(symbols, words: np.ndarray) -> dict[str, np.ndarray]:
     """uint16[F, n] words, column i of ``symbols[i]`` (a frame runner's record) -> {symbol:
     float64[F]}: ``to_si`` of each column, from one transposed copy instead of n strided ones
     (for the harness's own record: no argument checks)."""
-    rows = np.ascontiguousarray(words.T)
+    rows = np.empty(words.shape[::-1], words.dtype)
+    for first in range(0, len(words), TRANSPOSE_FRAMES):     # a block at a time, in cache
+        rows[:, first:first + TRANSPOSE_FRAMES] = words[first:first + TRANSPOSE_FRAMES].T
     return {s: _scaled(variable(s), rows[i]) for i, s in enumerate(symbols)}
+
+
+TRANSPOSE_FRAMES = 2048
+"""Frames per block of ``columns_to_si``'s transposition (2048 x 103 words: 0.4 MB, in the
+cache; numpy's own transposing copy is about 5 times slower)."""
 
 
 def _scaled(v: Variable, w: np.ndarray) -> np.ndarray:
