@@ -15,12 +15,13 @@ by key, tuples and lists item by item: ``words``, ``si``, ``inputs_si``, ``input
 ``discretes``, ``legs``, the ``limits`` report with its violations, ``counts``, ``saturated``,
 ``memory``, the ``history`` with its aircraft arrays and meta, ``geometry``, ``profile``, ...);
 each array is stored under its path, a tuple of records (the violations) column by column
-(one array per field, with the set of its Python types), each other value (str, number, None) as the 0-d array of
-its ``repr`` (with its type), so a changed type or value is a difference too. ``--compare``
-checks that both records hold the same paths and, for each, the same dtype, shape and bytes
-(``np.array_equal`` on the raw bytes, so NaNs in the same places compare equal and -0.0 differs
-from 0.0); it prints every difference and exits 1 if there is any, else prints how many arrays
-were compared. Not a test: a tool for proving that an optimisation changes no output.
+(one array per field, with the set of its Python types), each other value (str, number, None)
+as the 0-d array of its ``repr`` (with its type), so a changed type or value is a difference.
+``--compare`` checks that both records hold the same paths and, for each, the same dtype, shape
+and bytes (``np.array_equal`` on the raw bytes, so NaNs in the same places compare equal and
+-0.0 differs from 0.0); it prints every difference and exits 1 if there is any, else how many
+arrays were compared. The properties ``poses`` and ``cab_specific_force`` are recorded too.
+Not a test: a tool for proving that an optimisation changes no output (about 0.6 GB, 10 s).
 """
 from __future__ import annotations
 
