@@ -154,17 +154,20 @@ _LAST: OrderedDict[tuple[int, int, int], Translation] = OrderedDict()
 
 
 def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
-                n_slots: int) -> Translation:
-    """The translation of the code in ``mem`` from ``start``, kept per code (its blocks and
-    their words), end address and ranges: a sweep that patches only data flies one. The last
-    one for (start, until, ranges) is taken again at once while its words and ranges hold
-    (each call of a long flight): a block holds its words however the rest of memory
-    changed, and code that another discovery would have added runs interpreted."""
+                n_slots: int, p: int = -1) -> Translation:
+    """The translation of the code in ``mem`` from ``start`` (from ``p`` if ``start`` < 0:
+    ``Machine.run``), kept per code (its blocks and their words), end address and ranges: a
+    sweep that patches only data flies one. The last one for (start, until, ranges) is taken
+    again at once while its words and ranges hold (each call of a long flight; for
+    ``Machine.run``, while it has a block at ``p``, wherever the last slice stopped): a block
+    holds its words however the rest of memory changed, and code that another discovery would
+    have added runs interpreted."""
     last = _LAST.get((start, until, n_slots))
-    if last is not None and last.holds(mem, slot_of):
+    if (last is not None and last.holds(mem, slot_of)
+            and (start >= 0 or last.block_at[p] >= 0)):
         return last
     code = blocks.Code(mem)
-    runs = blocks.discover(code, start, until, slot_of)
+    runs = blocks.discover(code, start if start >= 0 else p, until, slot_of)
     addresses = np.array([q for b in runs for q in b], dtype=np.int64)
     starts = np.array([b[0] for b in runs], dtype=np.int64)
     key = b"".join((np.array([until, n_slots], dtype=np.int64).tobytes(), starts.tobytes(),
@@ -312,8 +315,7 @@ def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1,
     through the blocks of the code at ``start`` (at P if ``start`` < 0)."""
     if slot_of is None:                 # counts per range are not kept: a scratch row
         slot_of, frame_counts = _NO_RANGES, np.zeros((1, 1, N_COUNTERS), dtype=np.int64)
-    tr = translation(m.mem, start if start >= 0 else m.p, until, slot_of,
-                     frame_counts.shape[1])
+    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1], m.p)
     return _fly(tr.functions, m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS), slot_of,
                 frame_counts, input_addresses, input_words, record_addresses, recorded, start,
                 until, budget, frame, executed, fast.SLICE if slice_size is None else slice_size,

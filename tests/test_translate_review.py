@@ -1,0 +1,63 @@
+"""Adversarial review of the block translator (``sigma2.translate``, ``blocks.py``,
+``codegen.py``): each test is a case where a translated run could leave the machine other than
+the reference interpreter (``cpu.py``) does, or a robustness problem of the translator, with
+the rule it checks. The rule is absolute: memory, registers, indicators, counters (machine and
+per frame and range), recordings, handler calls and errors exactly as ``fast=False``."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sigma2 import Machine, fast, isa, tiers, translate
+from test_frames import CODE, DATA, page0
+
+
+@pytest.fixture(autouse=True)
+def translated(tmp_path, monkeypatch):
+    """Every run is translated from its first instruction, compiled into tmp_path, from
+    empty translation caches."""
+    monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
+    monkeypatch.setattr(tiers, "TRANSLATE_AFTER", 0)
+    monkeypatch.setattr(translate, "_TRANSLATIONS", translate.OrderedDict())
+    monkeypatch.setattr(translate, "_LAST", translate.OrderedDict())
+
+
+def made(monkeypatch) -> list[int]:
+    """A list that gets an entry for each translation made (compiled or loaded)."""
+    made: list[int] = []
+    real = translate.Translation
+
+    def counting(*args, **kwargs):
+        made.append(1)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(translate, "Translation", counting)
+    return made
+
+
+def loop_program(n_blocks: int) -> list[int]:
+    """A loop of ``n_blocks`` blocks (LDA / ADD / STA, each block ended by a branch to the
+    next word) and a jump back to its start."""
+    program = []
+    for k in range(n_blocks):
+        program += [page0(isa.OP_LDA, DATA + k % 8), page0(isa.OP_ADD, DATA + 8),
+                    page0(isa.OP_STA, DATA + k % 8), isa.branch_word("BAN", 1)]
+    return program + [isa.memory_word(isa.OP_B, -len(program), relative=True)]
+
+
+def test_a_long_machine_run_translates_its_code_once(monkeypatch):
+    """``Machine.run`` goes on after each slice (``fast.SLICE``) from wherever P stopped, most
+    often inside a block: the code must not be discovered and compiled anew from there each
+    time (the KSS code takes about 0.6 s to compile, a slice about 50 ms to run); the run
+    still ends exactly as the reference's."""
+    monkeypatch.setattr(fast, "SLICE", 997)
+    translations = made(monkeypatch)
+    snapshots = []
+    for fast_path in (True, False):
+        m = Machine()
+        m.load_words(CODE, loop_program(12))
+        m.mem[DATA:DATA + 9] = np.arange(1, 10) * 0x1234
+        m.p = CODE
+        m.run(max_instructions=20_000, fast=fast_path)
+        snapshots.append(m.snapshot())
+    assert snapshots[0] == snapshots[1]
+    assert len(translations) == 1
