@@ -18,6 +18,7 @@ it misses still runs, interpreted.
 """
 from __future__ import annotations
 
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -27,6 +28,9 @@ from numba import njit
 from sigma2 import alu, fast, isa
 
 MEMORY = isa.MEMORY_WORDS
+fast.KernelStampedLocator.stamp_with(
+    __file__, (Path(fast.__file__), *fast.KernelStampedLocator.SOURCES))
+"""``_entries`` compiles ``fast._decode`` in: its cache is stamped with fast.py too."""
 _KINDS, _CYCLES = fast.TABLES[0], fast.TABLES[1]
 
 

@@ -49,22 +49,32 @@ CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl   # numba
 class KernelStampedLocator(caching._CacheLocator):
     """Numba's cache of this file's functions, stamped also with the contents of ``alu.py`` and
     ``isa.py``: their code is compiled into ours, and numba stamps a cache with its own file
-    only, so an edited kernel would otherwise run stale from the cache."""
+    only, so an edited kernel would otherwise run stale from the cache. Another module whose
+    compiled functions take in code or constants of other files (``blocks.py``,
+    ``translate.py``) registers those files with ``stamp_with`` before it defines them."""
 
     SOURCES = (Path(alu.__file__), Path(isa.__file__))
     INNER = tuple(CACHE_IMPL._locator_classes)
+    OTHERS: dict[Path, tuple[Path, ...]] = {}
+    """The files registered by ``stamp_with``: module file -> the files its stamp covers."""
 
-    def __init__(self, inner):
-        self._inner = inner
+    def __init__(self, inner, sources: tuple[Path, ...] | None = None):
+        self._inner, self._sources = inner, sources
+
+    @classmethod
+    def stamp_with(cls, py_file: str, sources: tuple[Path, ...]) -> None:
+        """Stamp the cache of the compiled functions of ``py_file`` with ``sources`` too."""
+        cls.OTHERS[Path(py_file).resolve()] = tuple(sources)
 
     @classmethod
     def from_function(cls, py_func, py_file):
-        if Path(py_file).resolve() != Path(__file__).resolve():
+        path = Path(py_file).resolve()
+        if path != Path(__file__).resolve() and path not in cls.OTHERS:
             return None
         for locator_class in cls.INNER:
             inner = locator_class.from_function(py_func, py_file)
             if inner is not None:
-                return cls(inner)
+                return cls(inner, cls.OTHERS.get(path))
         return None
 
     def get_cache_path(self):
@@ -74,7 +84,8 @@ class KernelStampedLocator(caching._CacheLocator):
         return self._inner.get_disambiguator()
 
     def get_source_stamp(self):
-        contents = b"".join(path.read_bytes() for path in self.SOURCES)
+        sources = self.SOURCES if self._sources is None else self._sources
+        contents = b"".join(path.read_bytes() for path in sources)
         return self._inner.get_source_stamp(), hashlib.sha256(contents).hexdigest()
 
 

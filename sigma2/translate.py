@@ -35,7 +35,7 @@ from numba import njit
 from numba.core import types
 from numba.extending import intrinsic
 
-from sigma2 import blocks, codegen, fast, isa
+from sigma2 import alu, blocks, codegen, fast, isa, state
 from sigma2.state import N_COUNTERS, MachineState
 
 MEMORY = blocks.MEMORY
@@ -64,8 +64,10 @@ def _target_machine():
         opt=3, codemodel="jitdefault")
 
 
-SOURCES = tuple(Path(module.__file__) for module in (blocks, codegen, fast, isa))
-"""The files whose contents decide the translation of a code (stamped into its cache key)."""
+SOURCES = tuple(Path(module.__file__) for module in (alu, blocks, codegen, fast, isa, state))
+"""The files whose contents decide the translation of a code (stamped into its cache key) and
+the code and constants compiled into ``_fly`` (stamped into numba's cache of this file)."""
+fast.KernelStampedLocator.stamp_with(__file__, SOURCES)
 
 
 def _stamp(key: bytes, tm) -> str:

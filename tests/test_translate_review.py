@@ -5,10 +5,12 @@ the rule it checks. The rule is absolute: memory, registers, indicators, counter
 per frame and range), recordings, handler calls and errors exactly as ``fast=False``."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
-from sigma2 import Machine, fast, isa, tiers, translate
+from sigma2 import Machine, alu, blocks, codegen, fast, isa, state, tiers, translate
 from test_frames import CODE, DATA, page0
 
 
@@ -61,3 +63,26 @@ def test_a_long_machine_run_translates_its_code_once(monkeypatch):
         snapshots.append(m.snapshot())
     assert snapshots[0] == snapshots[1]
     assert len(translations) == 1
+
+
+@pytest.mark.parametrize("function, compiled_in", [
+    (blocks._entries, (fast, alu, isa)),
+    (translate._fly, (fast, alu, isa, codegen, state))], ids=["blocks._entries", "_fly"])
+def test_numba_caches_are_stamped_with_the_code_they_compile_in(function, compiled_in,
+                                                                monkeypatch):
+    """numba stamps a cached function with its own file only and freezes other modules'
+    globals (fast.py docstring): ``blocks._entries`` compiles ``fast._decode`` in, ``_fly``
+    the whole interpreter ``fast._run`` (alu.py's kernels inlined) and codegen's state layout.
+    An edited fast.py otherwise kept running in translated flights from the stale cache (seen:
+    a change to the interpreter's cycle count showed on ``fast.run`` and not on a translated
+    ``Machine.run``). Here: the stamp changes with the contents of each of those files."""
+    locator = function._cache._impl._locator
+    before = locator.get_source_stamp()
+    real = Path.read_bytes
+    for module in compiled_in:
+        edited = Path(module.__file__)
+        with monkeypatch.context() as patch:
+            patch.setattr(Path, "read_bytes",
+                          lambda self: real(self) + b"#" * (self == edited))
+            assert locator.get_source_stamp() != before, module.__name__
+    assert locator.get_source_stamp() == before
