@@ -8,7 +8,7 @@ blocks. A block is a run of consecutive addresses that:
 - starts at a leader (the start, the frame's end address, a target, a word after a jump, the
   first word of an address range, the word after an instruction the compiled loop hands back);
 - lies in one address range (``slot_of``), so that its counts go to one range;
-- ends at a jump, a branch or a ``COPY`` into P;
+- ends at a jump, a branch or a ``COPY`` into P, or after ``MAX_WORDS`` words;
 - holds no instruction the compiled loop hands back to Python (``fast.H_ESCAPE``).
 
 Everything here is decided by ``fast._decode``'s entry of each word, so blocks and the
@@ -28,6 +28,10 @@ from numba import njit
 from sigma2 import alu, fast, isa
 
 MEMORY = isa.MEMORY_WORDS
+MAX_WORDS = 128
+"""Words in a block at most: LLVM's code generation time grows with the square of a basic
+block's length (a straight run of 4,000 words took 23 s to compile whole, 6 s cut into blocks
+of 64 to 256; data walked as code makes such runs)."""
 fast.KernelStampedLocator.stamp_with(
     __file__, (Path(fast.__file__), *fast.KernelStampedLocator.SOURCES))
 """``_entries`` compiles ``fast._decode`` in: its cache is stamped with fast.py too."""
@@ -130,7 +134,7 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[li
     block: list[int] = []
     for q in sorted(reach):
         d = reach[q]
-        if block and (q in leaders or q != block[-1] + 1):
+        if block and (q in leaders or q != block[-1] + 1 or len(block) == MAX_WORDS):
             blocks.append(block)
             block = []
         if d.handler == fast.H_ESCAPE:

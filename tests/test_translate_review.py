@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sigma2 import Machine, alu, blocks, codegen, fast, isa, state, tiers, translate
-from test_frames import CODE, DATA, page0
+from test_frames import CODE, DATA, fly, machine_with, page0
 
 
 @pytest.fixture(autouse=True)
@@ -86,3 +86,26 @@ def test_numba_caches_are_stamped_with_the_code_they_compile_in(function, compil
                           lambda self: real(self) + b"#" * (self == edited))
             assert locator.get_source_stamp() != before, module.__name__
     assert locator.get_source_stamp() == before
+
+
+def test_a_long_straight_run_is_cut_into_blocks_of_at_most_max_words():
+    """A straight run of code (data walked as code makes long ones) is one basic block to
+    LLVM, whose code generation time grows with the square of its length (4,000 words: 23 s
+    whole; 6 s in blocks of at most 64 to 256): discovery cuts it every ``MAX_WORDS`` words,
+    and the flight through the cut blocks is the reference's."""
+    n = 3 * blocks.MAX_WORDS + 5
+    program = [page0(isa.OP_ADD, DATA + k % 16) for k in range(n)]
+    m = Machine()
+    m.load_words(CODE, program)
+    runs = blocks.discover(blocks.Code(m.mem), CODE, CODE + n, np.zeros(65536, np.int64))
+    assert [q for run in runs for q in run] == list(range(CODE, CODE + n))
+    assert [len(run) for run in runs] == [blocks.MAX_WORDS] * 3 + [5]
+    for budget in (n, blocks.MAX_WORDS + 7):
+        outcomes = []
+        for how in ("fast", "reference"):
+            m = machine_with(program, [])
+            error, recorded, counts = fly(m, how, CODE + n, [DATA], [[1], [0x7FFF], [0x8000]],
+                                          [DATA + 3], {"r": (CODE + 100, CODE + 300)}, budget)
+            outcomes.append((error, None if error else (recorded.tolist(), counts.tolist()),
+                             m.snapshot()))
+        assert outcomes[0] == outcomes[1]
