@@ -18,7 +18,6 @@ it misses still runs, interpreted.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -32,9 +31,7 @@ MAX_WORDS = 128
 """Words in a block at most: LLVM's code generation time grows with the square of a basic
 block's length (a straight run of 4,000 words took 23 s to compile whole, 6 s cut into blocks
 of 64 to 256; data walked as code makes such runs)."""
-fast.KernelStampedLocator.stamp_with(
-    __file__, (Path(fast.__file__), *fast.KernelStampedLocator.SOURCES))
-"""``_entries`` compiles ``fast._decode`` in: its cache is stamped with fast.py too."""
+fast.KernelStampedLocator.register(__file__, fast, alu, isa)    # _entries inlines fast._decode
 _KINDS, _CYCLES = fast.TABLES[0], fast.TABLES[1]
 
 

@@ -39,7 +39,7 @@ from sigma2 import alu, blocks, codegen, fast, isa, state
 from sigma2.state import N_COUNTERS, MachineState
 
 MEMORY = blocks.MEMORY
-ST_P, ST_EXECUTED, ST_LIMIT, ST_ROW = 0, codegen.EXECUTED, codegen.LIMIT, codegen.ROW
+ST_EXECUTED, ST_LIMIT, ST_ROW = codegen.EXECUTED, codegen.LIMIT, codegen.ROW
 ST_REGISTERS = (isa.P, isa.L, isa.T, isa.X1, isa.X2, isa.E, isa.A)
 """``state[0..6]``: these machine registers (``codegen.STATE`` order); ``state[7..8]``: OV, C."""
 
@@ -65,9 +65,8 @@ def _target_machine():
 
 
 SOURCES = tuple(Path(module.__file__) for module in (alu, blocks, codegen, fast, isa, state))
-"""The files whose contents decide the translation of a code (stamped into its cache key) and
-the code and constants compiled into ``_fly`` (stamped into numba's cache of this file)."""
-fast.KernelStampedLocator.stamp_with(__file__, SOURCES)
+"""The files whose contents decide the translation of a code (stamped into its cache key):
+alu.py's ``direct_base`` decides the static fields, state.py the counter columns."""
 
 
 def _stamp(key: bytes, tm) -> str:
@@ -228,6 +227,7 @@ def _stale(addresses, block_at, valid):
 
 
 _INTERPRET = fast.LOOPS[0]
+fast.KernelStampedLocator.register(__file__, fast, alu, isa, codegen)   # compiled into _fly
 
 
 @njit(cache=True)

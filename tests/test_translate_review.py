@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sigma2 import Machine, alu, blocks, codegen, fast, isa, state, tiers, translate
+from sigma2 import Machine, alu, blocks, codegen, fast, isa, tiers, translate
 from test_frames import CODE, DATA, fly, machine_with, page0
 
 
@@ -67,7 +67,7 @@ def test_a_long_machine_run_translates_its_code_once(monkeypatch):
 
 @pytest.mark.parametrize("function, compiled_in", [
     (blocks._entries, (fast, alu, isa)),
-    (translate._fly, (fast, alu, isa, codegen, state))], ids=["blocks._entries", "_fly"])
+    (translate._fly, (fast, alu, isa, codegen))], ids=["blocks._entries", "_fly"])
 def test_numba_caches_are_stamped_with_the_code_they_compile_in(function, compiled_in,
                                                                 monkeypatch):
     """numba stamps a cached function with its own file only and freezes other modules'
