@@ -85,7 +85,10 @@ def _object_code(key: bytes, ir_text, tm) -> bytes:
     """The optimised object code of the IR ``ir_text()``: from the disk cache if a file there
     holds it whole (its SHA-256 first: a truncated or corrupt file is compiled again), else
     compiled and written there atomically (a cache that cannot be written is skipped)."""
-    path = cache_directory() / f"blocks-{_stamp(key, tm)}.o"
+    try:
+        path = cache_directory() / f"blocks-{_stamp(key, tm)}.o"
+    except RuntimeError:                # no home directory (Path.home): nowhere to keep it
+        path = Path(os.devnull) / "blocks.o"        # reads and writes fail: compiled each time
     try:
         kept = path.read_bytes()
         if hashlib.sha256(kept[32:]).digest() == kept[:32]:

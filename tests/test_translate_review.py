@@ -5,12 +5,17 @@ the rule it checks. The rule is absolute: memory, registers, indicators, counter
 per frame and range), recordings, handler calls and errors exactly as ``fast=False``."""
 from __future__ import annotations
 
+import hashlib
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from sigma2 import Machine, alu, blocks, codegen, fast, isa, tiers, translate
+from sigma2.frames import run_frames
 from test_frames import CODE, DATA, fly, machine_with, page0
 
 
@@ -109,3 +114,93 @@ def test_a_long_straight_run_is_cut_into_blocks_of_at_most_max_words():
             outcomes.append((error, None if error else (recorded.tolist(), counts.tolist()),
                              m.snapshot()))
         assert outcomes[0] == outcomes[1]
+
+
+# ------------------------------------------------------------------ the disk cache
+CACHED = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), isa.shift_word("SALD", 3),
+          page0(isa.OP_STA, DATA + 2), isa.branch_word("BNO", 2), isa.RESET_OV_WORD,
+          page0(isa.OP_IM, DATA + 3)]
+FLIGHT = f"""
+import numpy as np
+from sigma2 import isa, tiers
+from sigma2.frames import run_frames
+from test_frames import machine_with
+tiers.TRANSLATE_AFTER = 0
+m = machine_with({CACHED}, [])
+run = run_frames(m, {CODE}, {CODE + len(CACHED)}, [{DATA}], np.arange(9).reshape(9, 1) * 4099,
+                 [{DATA + 2}, {DATA + 3}], fast=True)
+print(run.recorded.tolist(), run.counts.tolist(), m.snapshot().regs.tolist(),
+      m.snapshot().flags.tolist())
+"""
+
+
+def cached_flight(fast_path: bool = True) -> tuple:
+    """The flight of ``CACHED`` (``FLIGHT``, in this process): what it leaves."""
+    m = machine_with(CACHED, [])
+    run = run_frames(m, CODE, CODE + len(CACHED), [DATA], np.arange(9).reshape(9, 1) * 4099,
+                     [DATA + 2, DATA + 3], fast=fast_path)
+    return run.recorded.tolist(), run.counts.tolist(), m.snapshot()
+
+
+def whole(path: Path) -> bool:
+    """A cache file holds the SHA-256 of its object code, then the code."""
+    data = path.read_bytes()
+    return len(data) > 32 and hashlib.sha256(data[32:]).digest() == data[:32]
+
+
+@pytest.mark.parametrize("damage", ["empty", "truncated", "garbage", "flipped"])
+def test_a_damaged_cache_file_is_compiled_again(tmp_path, monkeypatch, damage):
+    """A cache file cut short (a full disk, a killed writer) or overwritten: loading it as
+    object code crashed the process (LLVM reads it unchecked: a segmentation fault); it must
+    be compiled again, rewritten whole, and the flight be the reference's."""
+    reference = cached_flight(fast_path=False)
+    assert cached_flight() == reference
+    (path,) = tmp_path.glob("blocks-*.o")
+    data = path.read_bytes()
+    path.write_bytes({"empty": b"", "truncated": data[:len(data) // 2],
+                      "garbage": bytes(range(256)) * 8,
+                      "flipped": data[:-9] + bytes([data[-9] ^ 1]) + data[-8:]}[damage])
+    monkeypatch.setattr(translate, "_TRANSLATIONS", translate.OrderedDict())
+    monkeypatch.setattr(translate, "_LAST", translate.OrderedDict())
+    assert cached_flight() == reference
+    assert whole(path)
+
+
+def test_a_cache_directory_that_cannot_be_made_is_skipped(tmp_path, monkeypatch):
+    """``SIGMA2_TRANSLATE_DIR`` under a regular file (as a read-only or missing directory):
+    the translation is compiled and used, nothing is kept, the flight is the reference's."""
+    (tmp_path / "file").write_text("not a directory")
+    monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path / "file" / "translated"))
+    assert cached_flight() == cached_flight(fast_path=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
+
+
+def test_no_home_directory_means_no_disk_cache(tmp_path, monkeypatch):
+    """A user with no home directory and no ``$XDG_CACHE_HOME`` (``Path.home()`` raises
+    RuntimeError, as for a container's unnamed user without ``$HOME``): the flight runs,
+    translated and compiled every time, instead of failing with a RuntimeError traceback
+    two million instructions in."""
+    monkeypatch.delenv("SIGMA2_TRANSLATE_DIR")
+    monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
+
+    def no_home(cls):
+        raise RuntimeError("Could not determine home directory.")
+    monkeypatch.setattr(Path, "home", classmethod(no_home))
+    assert cached_flight() == cached_flight(fast_path=False)
+
+
+def test_two_processes_compile_one_code_at_once(tmp_path):
+    """Two processes translating the same new code into one cache directory at the same
+    time: both fly it as this process's reference does, and the directory ends with one
+    whole cache file and no partial one."""
+    env = dict(os.environ, SIGMA2_TRANSLATE_DIR=str(tmp_path),
+               PYTHONPATH=os.pathsep.join([str(Path(__file__).parent), *sys.path]))
+    runs = [subprocess.Popen([sys.executable, "-c", FLIGHT], env=env, stdout=subprocess.PIPE,
+                             text=True) for _ in range(2)]
+    outputs = [run.communicate(timeout=120)[0] for run in runs]
+    assert [run.returncode for run in runs] == [0, 0]
+    recorded, counts, snapshot = cached_flight(fast_path=False)
+    expected = f"{recorded} {counts} {snapshot.regs.tolist()} {snapshot.flags.tolist()}\n"
+    assert outputs == [expected, expected]
+    files = sorted(tmp_path.iterdir())
+    assert len(files) == 1 and files[0].suffix == ".o" and whole(files[0])
