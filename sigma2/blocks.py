@@ -116,7 +116,8 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[li
         while q not in reach and q < MEMORY:
             d = reach[q] = code[q]
             if d.handler == fast.H_ESCAPE:
-                if q > 0 and reach.get(q - 1, d).handler == fast.H_ESCAPE:
+                before = reach.get(q - 1)
+                if before is not None and before.handler == fast.H_ESCAPE:
                     break               # two in a row: data, most likely (zeroed memory)
                 leaders.add(q + 1)
             elif transfers(d):

@@ -204,3 +204,25 @@ def test_two_processes_compile_one_code_at_once(tmp_path):
     assert outputs == [expected, expected]
     files = sorted(tmp_path.iterdir())
     assert len(files) == 1 and files[0].suffix == ".o" and whole(files[0])
+
+
+def test_code_after_a_handler_call_at_the_start_is_translated():
+    """A frame program that begins with a direct-control handler call (the embedding
+    program's input, say): discovery took the start's unwalked predecessor for a second
+    escape word in a row ("data") and stopped there, so nothing was translated and the whole
+    flight crawled through the interpreter one instruction per call. The code after the
+    handler call (a leader, ISA.md 6) is found and flown as the reference flies it."""
+    program = [isa.direct_word("WD", 0x42), page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1),
+               isa.branch_word("BNO", 2), isa.RESET_OV_WORD, page0(isa.OP_STA, DATA + 2)]
+    m = machine_with(program, [])
+    runs = blocks.discover(blocks.Code(m.mem), CODE, CODE + len(program),
+                           np.zeros(65536, np.int64))
+    assert runs == [[CODE + 1, CODE + 2, CODE + 3], [CODE + 4], [CODE + 5]]
+    outcomes = []
+    for how in ("fast", "reference"):
+        log = []
+        m = machine_with(program, log)
+        error, recorded, counts = fly(m, how, CODE + len(program), [DATA + 1],
+                                      [[0x7000], [0x1234], [0x0FFF]], [DATA + 2], None, 50)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), log, m.snapshot()))
+    assert outcomes[0] == outcomes[1]
