@@ -13,8 +13,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sigma2 import Machine, alu, blocks, codegen, fast, isa, tiers, translate
+from sigma2.errors import Sigma2Error
 from sigma2.frames import run_frames
 from test_frames import CODE, DATA, fly, machine_with, page0
 
@@ -226,3 +229,107 @@ def test_code_after_a_handler_call_at_the_start_is_translated():
                                       [[0x7000], [0x1234], [0x0FFF]], [DATA + 2], None, 50)
         outcomes.append((error, recorded.tolist(), counts.tolist(), log, m.snapshot()))
     assert outcomes[0] == outcomes[1]
+
+
+# ------------------------------------------------------------------ adversarial programs
+RCPY = isa.COPY_CODE_BY_NAME["RCPY"]
+RELATIVE_OPS = (isa.OP_LDA, isa.OP_ADD, isa.OP_STA, isa.OP_IM, isa.OP_LDX, isa.OP_CP)
+JUMP_TABLE = DATA + 8         # DATA + 8 .. + 15 point into the program (frame inputs may move)
+
+
+def adversarial_word(rng: np.random.Generator, n: int) -> int:
+    """A word of the kinds that make translation hard: jumps through pointers (indexed or
+    not), X2-based jumps, COPYs into P, P-relative stores and IMs into the program itself,
+    indirect + indexed operands, handler calls, and any word at all."""
+    near = int(np.clip(rng.integers(-n, n + 2), -256, 255))
+    kind = int(rng.integers(0, 9))
+    if kind == 0:
+        return isa.memory_word(isa.OP_B, int(rng.integers(JUMP_TABLE, DATA + 16)),
+                               indirect=True, indexed=bool(rng.integers(0, 2)))
+    if kind == 1:
+        return isa.memory_word(isa.OP_B, int(rng.integers(0, 8)), based=True, indirect=True)
+    if kind == 2:
+        return isa.copy_word(int(rng.choice([RCPY, isa.COPY_CODE_BY_NAME["RADDI"]])), isa.P,
+                             int(rng.choice([isa.L, isa.X1, isa.P])))
+    if kind == 3:
+        return isa.memory_word(int(rng.choice(RELATIVE_OPS)), near, relative=True,
+                               indexed=bool(rng.integers(0, 3) == 0))
+    if kind == 4:
+        return isa.memory_word(int(rng.choice(RELATIVE_OPS)), int(rng.integers(DATA, DATA + 16)),
+                               indirect=bool(rng.integers(0, 2)), indexed=bool(rng.integers(0, 2)))
+    if kind == 5:
+        return isa.branch_word(isa.BRANCHES[int(rng.integers(0, 8))].mnemonic, near)
+    if kind == 6:
+        return int(rng.choice([isa.direct_word("WD", 0x42), isa.RESET_OV_WORD,
+                               isa.copy_word(RCPY, isa.X2, isa.A)]))
+    if kind == 7:
+        return int(rng.integers(0, 0x10000))
+    return isa.memory_word(int(rng.choice([isa.OP_LDA, isa.OP_ADD, isa.OP_SUB, isa.OP_MUL,
+                                           isa.OP_DIV, isa.OP_AND])), int(rng.integers(DATA, DATA + 16)))
+
+
+
+def adversarial_flight(seed: int, how: str):
+    """Flight ``seed``: a program at 0400 or wrapping through FFFF, data with pointers into
+    it, an end anywhere in it, inputs into data and code, a handler that rewrites a code word
+    or moves P, ranges cutting the code, a budget; ``how``: "fast" or "reference"."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 28))
+    base = int(rng.choice([CODE, (0x10000 - n // 2) & 0xFFFF, 0xFFFF]))
+    program = [adversarial_word(rng, n) for _ in range(n)]
+    data = rng.integers(0, 0x10000, 16)
+    data[8:] = (base + rng.integers(0, n + 1, 8)) & 0xFFFF
+    end = (base + int(rng.integers(0, n + 1))) & 0xFFFF
+    inputs = sorted(set(rng.choice(np.arange(DATA, DATA + 16), 3).tolist()
+                        + [(base + int(rng.integers(0, n))) & 0xFFFF] * int(rng.integers(0, 2))))
+    words = rng.integers(0, 0x10000, (int(rng.integers(1, 6)), len(inputs)))
+    for column, address in enumerate(inputs):
+        if JUMP_TABLE <= address < DATA + 16:
+            words[:, column] = (base + rng.integers(0, n + 1, len(words))) & 0xFFFF
+    first = (base + int(rng.integers(0, n))) & 0xFFFF
+    ranges = {"cut": (first, min(0xFFFF, first + int(rng.integers(0, 4))))}
+    rewrite = bool(rng.integers(0, 2))
+    log = []
+    m = Machine()
+    m.mem[:] = isa.direct_word("WD", 0x43)        # strays end the frame (a handler)
+    m.mem[[(base + k) & 0xFFFF for k in range(n)]] = program
+    m.mem[DATA:DATA + 16] = data
+    m.regs[isa.X2] = DATA + 8
+
+    def handler(mach):
+        log.append((mach.p, int(mach.regs[isa.A])))
+        a = int(mach.regs[isa.A])
+        if rewrite:
+            mach.mem[(base + a % n) & 0xFFFF] = a
+        else:
+            mach.p = (base + a % (n + 1)) & 0xFFFF
+        mach.regs[isa.A] = (a + 0x10) & 0xFFFF
+
+    def stray(mach):
+        log.append(("stray", mach.p))
+        mach.p = end
+    m.on_direct("WD", 0x42, handler)
+    m.on_direct("WD", 0x43, stray)
+    try:
+        run = run_frames(m, base, end, inputs, words, [DATA, DATA + 1, end], ranges,
+                         int(rng.integers(1, 200)), fast=how == "fast")
+        outcome = (None, run.recorded.tolist(), run.counts.tolist())
+    except Sigma2Error as error:
+        outcome = (str(error), None, None)
+    return outcome, log, m.snapshot()
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), slice_size=st.sampled_from([1, 2, 3, 5, 10, 10**7]),
+       after=st.sampled_from([0, 0, 7, 50]))
+def test_adversarial_flights_agree_with_the_reference(seed, slice_size, after):
+    """Random programs of the hard kinds (``adversarial_word``) near the top of memory and
+    wrapping through FFFF, with code-rewriting and P-moving handlers, inputs into code,
+    ranges cutting blocks and budgets ending anywhere, flown in slices of 1 to 10 instructions
+    or whole and translated from the first instruction or from a threshold crossed mid-frame:
+    everything as the reference leaves it (module docstring)."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(fast, "SLICE", slice_size)
+        patch.setattr(tiers, "TRANSLATE_AFTER", after)
+        ours = adversarial_flight(seed, "fast")
+    assert ours == adversarial_flight(seed, "reference")
