@@ -264,8 +264,8 @@ def adversarial_word(rng: np.random.Generator, n: int) -> int:
                                isa.copy_word(RCPY, isa.X2, isa.A)]))
     if kind == 7:
         return int(rng.integers(0, 0x10000))
-    return isa.memory_word(int(rng.choice([isa.OP_LDA, isa.OP_ADD, isa.OP_SUB, isa.OP_MUL,
-                                           isa.OP_DIV, isa.OP_AND])), int(rng.integers(DATA, DATA + 16)))
+    op = int(rng.choice([isa.OP_LDA, isa.OP_ADD, isa.OP_SUB, isa.OP_MUL, isa.OP_DIV, isa.OP_AND]))
+    return isa.memory_word(op, int(rng.integers(DATA, DATA + 16)))
 
 
 
