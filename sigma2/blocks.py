@@ -9,7 +9,9 @@ blocks. A block is a run of consecutive addresses that:
   first word of an address range, the word after an instruction the compiled loop hands back);
 - lies in one address range (``slot_of``), so that its counts go to one range;
 - ends at a jump, a branch or a ``COPY`` into P, or after ``MAX_WORDS`` words;
-- holds no instruction the compiled loop hands back to Python (``fast.H_ESCAPE``).
+- holds no instruction the compiled loop hands back to Python (``fast.H_ESCAPE``), and no
+  word of ``volatile`` (rewritten under an earlier translation: self-modifying code, which
+  runs interpreted rather than be compiled anew each time it changes).
 
 Everything here is decided by ``fast._decode``'s entry of each word, so blocks and the
 interpreter always agree on what a word is. Discovery only decides what is worth compiling:
@@ -105,9 +107,11 @@ def _targets(code: Code, q: int, d: Decoded) -> tuple[int, ...]:
     return after
 
 
-def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[list[int]]:
+def discover(code: Code, start: int, until: int, slot_of: np.ndarray,
+             volatile: frozenset[int] = frozenset()) -> list[list[int]]:
     """The basic blocks (lists of consecutive addresses) of the code reachable from ``start``;
-    ``until`` is the frame's end address (always a leader)."""
+    ``until`` is the frame's end address (always a leader); ``volatile``: addresses left out
+    of every block (the walk goes on past them)."""
     leaders = {start, until}
     reach: dict[int, Decoded] = {}
     work = [start]
@@ -115,7 +119,9 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[li
         q = work.pop()
         while q not in reach and q < MEMORY:
             d = reach[q] = code[q]
-            if d.handler == fast.H_ESCAPE:
+            if q in volatile:
+                leaders.add(q + 1)
+            elif d.handler == fast.H_ESCAPE:
                 before = reach.get(q - 1)
                 if before is not None and before.handler == fast.H_ESCAPE:
                     break               # two in a row: data, most likely (zeroed memory)
@@ -135,7 +141,7 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray) -> list[li
         if block and (q in leaders or q != block[-1] + 1 or len(block) == MAX_WORDS):
             blocks.append(block)
             block = []
-        if d.handler == fast.H_ESCAPE:
+        if d.handler == fast.H_ESCAPE or q in volatile:
             continue
         block.append(q)
         if transfers(d):

@@ -36,7 +36,7 @@ from numba.core import types
 from numba.extending import intrinsic
 
 from sigma2 import alu, blocks, codegen, fast, isa, state
-from sigma2.state import N_COUNTERS, MachineState
+from sigma2.state import N_COUNTERS, Counter, MachineState
 
 MEMORY = blocks.MEMORY
 ST_EXECUTED, ST_LIMIT, ST_ROW = codegen.EXECUTED, codegen.LIMIT, codegen.ROW
@@ -154,24 +154,36 @@ class Translation:
 KEPT = 32
 """Translations kept in a process (the least recently used goes first)."""
 _TRANSLATIONS: OrderedDict[bytes, Translation] = OrderedDict()
-_LAST: OrderedDict[tuple[int, int, int], Translation] = OrderedDict()
+_LAST: OrderedDict[tuple[int, int, int], tuple[Translation, frozenset[int], int]] = \
+    OrderedDict()
+"""Per (start, until, ranges): the last translation, the words left out of translations
+(``volatile``) and the machine's instruction count when the translation was taken."""
+SHORT_LIVED = 2_000_000
+"""Instructions: a translation whose words change sooner (self-modifying code) did not pay
+for its compile; those words are left to the interpreter from then on."""
 
 
 def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
-                n_slots: int, p: int = -1) -> Translation:
+                n_slots: int, p: int = -1, now: int = 0) -> Translation:
     """The translation of the code in ``mem`` from ``start`` (from ``p`` if ``start`` < 0:
     ``Machine.run``), kept per code (its blocks and their words), end address and ranges: a
     sweep that patches only data flies one. The last one for (start, until, ranges) is taken
     again at once while its words and ranges hold (each call of a long flight; for
     ``Machine.run``, while it has a block at ``p``, wherever the last slice stopped): a block
     holds its words however the rest of memory changed, and code that another discovery would
-    have added runs interpreted."""
-    last = _LAST.get((start, until, n_slots))
-    if (last is not None and last.holds(mem, slot_of)
-            and (start >= 0 or last.block_at[p] >= 0)):
-        return last
+    have added runs interpreted. Words that no longer hold within ``SHORT_LIVED`` instructions
+    (``now``: the machine's count) of the translation are self-modifying code: later
+    translations leave them out (``blocks.discover``'s ``volatile``), so that code rewritten
+    every frame, with a handler call in each, is not compiled every frame."""
+    last, volatile, then = _LAST.get((start, until, n_slots), (None, frozenset(), 0))
+    if last is not None:
+        if last.holds(mem, slot_of) and (start >= 0 or last.block_at[p] >= 0):
+            return last
+        if now - then < SHORT_LIVED:
+            rewritten = last.addresses[mem[last.addresses] != last.words]
+            volatile = volatile | frozenset(rewritten.tolist())
     code = blocks.Code(mem)
-    runs = blocks.discover(code, start if start >= 0 else p, until, slot_of)
+    runs = blocks.discover(code, start if start >= 0 else p, until, slot_of, volatile)
     addresses = np.array([q for b in runs for q in b], dtype=np.int64)
     starts = np.array([b[0] for b in runs], dtype=np.int64)
     key = b"".join((np.array([until, n_slots], dtype=np.int64).tobytes(), starts.tobytes(),
@@ -182,7 +194,7 @@ def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
         while len(_TRANSLATIONS) > KEPT:
             _TRANSLATIONS.popitem(last=False)
     _TRANSLATIONS.move_to_end(key)
-    _LAST[start, until, n_slots] = _TRANSLATIONS[key]
+    _LAST[start, until, n_slots] = _TRANSLATIONS[key], volatile, now
     while len(_LAST) > KEPT:
         _LAST.popitem(last=False)
     return _TRANSLATIONS[key]
@@ -320,7 +332,8 @@ def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1,
     through the blocks of the code at ``start`` (at P if ``start`` < 0)."""
     if slot_of is None:                 # counts per range are not kept: a scratch row
         slot_of, frame_counts = _NO_RANGES, np.zeros((1, 1, N_COUNTERS), dtype=np.int64)
-    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1], m.p)
+    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1], m.p,
+                     int(m.counts[Counter.INSTRUCTIONS]))
     return _fly(tr.functions, m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS), slot_of,
                 frame_counts, input_addresses, input_words, record_addresses, recorded, start,
                 until, budget, frame, executed, fast.SLICE if slice_size is None else slice_size,

@@ -333,3 +333,49 @@ def test_adversarial_flights_agree_with_the_reference(seed, slice_size, after):
         patch.setattr(tiers, "TRANSLATE_AFTER", after)
         ours = adversarial_flight(seed, "fast")
     assert ours == adversarial_flight(seed, "reference")
+
+
+def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch):
+    """A frame program that rewrites one of its own instructions every frame (IM walks the
+    address of an LDA, ISA.md 5) and calls a handler every frame (each call goes back to
+    Python, and the next compiled call looked for a translation whose words all hold): every
+    frame compiled a new translation (100 frames: 100 compiles, 9 s). The rewritten word is
+    left to the interpreter after the first miss: two translations, and the flight is the
+    reference's."""
+    translations = made(monkeypatch)
+    program = [isa.direct_word("WD", 0x42), page0(isa.OP_LDA, DATA),
+               page0(isa.OP_ADD, DATA + 8), page0(isa.OP_STA, DATA + 9),
+               isa.memory_word(isa.OP_IM, -3, relative=True), isa.branch_word("BAN", 2),
+               page0(isa.OP_SUB, DATA + 10), page0(isa.OP_STA, DATA + 11)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        log = []
+        m = machine_with(program, log)
+        error, recorded, counts = fly(m, how, CODE + len(program), [DATA + 8],
+                                      np.arange(12).reshape(12, 1) * 0x1357,
+                                      [DATA + 9, DATA + 11], {"r": (CODE + 2, CODE + 5)}, 50)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), log, m.snapshot()))
+    assert outcomes[0] == outcomes[1]
+    assert len(translations) == 2
+    ((_, volatile, _),) = translate._LAST.values()
+    assert volatile == {CODE + 1}
+
+
+def test_a_program_replaced_after_a_long_flight_is_translated_whole(monkeypatch):
+    """Python loads another program at the same addresses after a flight that ran the first
+    one for ``SHORT_LIVED`` instructions or more (a sweep over program variants): that is no
+    self-modifying code, and the new program is translated whole (no word left out), and flown
+    as the reference flies it."""
+    monkeypatch.setattr(translate, "SHORT_LIVED", 100)
+    first = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 2)]
+    second = [page0(isa.OP_LDA, DATA), page0(isa.OP_SUB, DATA + 3), page0(isa.OP_STA, DATA + 2)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(first, [])
+        fly(m, how, CODE + 3, [DATA], np.arange(40).reshape(40, 1), [DATA + 2], None, 10)
+        m.load_words(CODE, second)
+        outcomes.append(fly(m, how, CODE + 3, [DATA], np.arange(5).reshape(5, 1), [DATA + 2],
+                            None, 10)[1].tolist() + [m.snapshot()])
+    assert outcomes[0] == outcomes[1]
+    (tr, volatile, _), = translate._LAST.values()
+    assert volatile == frozenset() and tr.addresses.tolist() == [CODE, CODE + 1, CODE + 2]
