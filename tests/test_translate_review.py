@@ -286,6 +286,9 @@ def adversarial_flight(seed: int, how: str):
     for column, address in enumerate(inputs):
         if JUMP_TABLE <= address < DATA + 16:
             words[:, column] = (base + rng.integers(0, n + 1, len(words))) & 0xFFFF
+        elif not DATA <= address < DATA + 16:           # a code word: another instruction
+            words[:, column] = [page0(int(rng.choice(RELATIVE_OPS)), DATA + k % 8)
+                                for k in rng.integers(0, 8, len(words))]
     first = (base + int(rng.integers(0, n))) & 0xFFFF
     ranges = {"cut": (first, min(0xFFFF, first + int(rng.integers(0, 4))))}
     rewrite = bool(rng.integers(0, 2))
@@ -320,7 +323,8 @@ def adversarial_flight(seed: int, how: str):
 
 
 @settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), slice_size=st.sampled_from([1, 2, 3, 5, 10, 10**7]),
+@given(seed=st.integers(0, 2**32 - 1),
+       slice_size=st.sampled_from([1, 3, 10, 10**7, 10**7, 10**7]),
        after=st.sampled_from([0, 0, 7, 50]))
 def test_adversarial_flights_agree_with_the_reference(seed, slice_size, after):
     """Random programs of the hard kinds (``adversarial_word``) near the top of memory and
@@ -379,3 +383,74 @@ def test_a_program_replaced_after_a_long_flight_is_translated_whole(monkeypatch)
     assert outcomes[0] == outcomes[1]
     (tr, volatile, _), = translate._LAST.values()
     assert volatile == frozenset() and tr.addresses.tolist() == [CODE, CODE + 1, CODE + 2]
+
+
+# ------------------------------------------------------------------ stale blocks
+PLANTED = [page0(isa.OP_ADD, DATA + 3), page0(isa.OP_SUB, DATA + 3), page0(isa.OP_LDA, DATA + 4),
+           isa.shift_word("SALS", 3), page0(isa.OP_AND, DATA + 3), page0(isa.OP_LDA, DATA + 2)]
+"""Instruction words planted into the code, one per frame (ISA.md 5: fetched when executed)."""
+
+
+@pytest.mark.parametrize("mode", ["indexed", "indirect", "based"])
+@pytest.mark.parametrize("where", ["own block", "next block"])
+def test_a_computed_store_into_code_is_seen(mode, where):
+    """A store whose address is computed at run time (X1-indexed, through a pointer, X2-based:
+    ISA.md 3) plants a new instruction into the code, two words on, in the storing block or
+    in the next one: the planted word runs, in every frame, as on the reference. (Neither
+    this test file's other flights nor test_translate.py failed with the run-time
+    ``block_at`` lookup of such stores removed from codegen.)"""
+    target = CODE + 4
+    store = {"indexed": isa.memory_word(isa.OP_STA, 0, indexed=True),
+             "indirect": page0(isa.OP_STA, DATA + 6, indirect=True),
+             "based": isa.memory_word(isa.OP_STA, 0, based=True)}[mode]
+    middle = isa.RESET_OV_WORD if where == "own block" else isa.branch_word("BNO", 1)
+    program = [page0(isa.OP_LDX, DATA + 1), page0(isa.OP_LDA, DATA), store, middle,
+               page0(isa.OP_LDA, DATA + 2), page0(isa.OP_STA, DATA + 5)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        m.mem[DATA + 1], m.mem[DATA + 6], m.regs[isa.X2] = target, target, target
+        error, recorded, counts = fly(m, how, CODE + len(program), [DATA],
+                                      [[word] for word in PLANTED * 2], [DATA + 5], None, 20)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
+    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
+    assert len(set(map(tuple, outcomes[0][1]))) > 3          # the planted words did differ
+
+
+def test_an_input_word_into_code_is_seen_in_one_call():
+    """Frame inputs written into a word of a block (``run_frames``: before each frame), in a
+    flight that never leaves the compiled call (no handler, no fault, one slice): each
+    frame runs its own planted word, as on the reference. (No other test failed with the
+    marking of such blocks stale removed from ``_fly``.)"""
+    program = [page0(isa.OP_LDA, DATA + 2), page0(isa.OP_ADD, DATA + 1),
+               page0(isa.OP_STA, DATA + 5)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        error, recorded, counts = fly(m, how, CODE + len(program), [CODE + 1],
+                                      [[word] for word in PLANTED * 2], [DATA + 5], None, 20)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
+    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
+    assert len(set(map(tuple, outcomes[0][1]))) > 3
+
+
+def test_an_interpreted_store_into_a_translated_block_is_seen():
+    """A store the interpreter executes (reached mid-block through a jump table that the
+    frame's inputs re-point after discovery, ISA.md 3) plants an instruction into a word of a
+    later translated block, within one compiled call: that block runs the planted word, as on
+    the reference. (No other test failed with the recheck after interpreted stores removed
+    from ``_fly``.)"""
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_B, DATA + 6, indirect=True),
+               isa.RESET_OV_WORD, isa.memory_word(isa.OP_STA, 3, relative=True),
+               isa.branch_word("BNO", 1), isa.RESET_OV_WORD, page0(isa.OP_LDA, DATA + 2),
+               page0(isa.OP_STA, DATA + 5)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        m.mem[DATA + 6] = CODE + 2                    # discovery's jump target: a block head
+        error, recorded, counts = fly(m, how, CODE + len(program), [DATA, DATA + 6],
+                                      [[word, CODE + 3] for word in PLANTED * 2], [DATA + 5],
+                                      None, 20)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
+    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
+    assert len(set(map(tuple, outcomes[0][1]))) > 3
