@@ -454,3 +454,62 @@ def test_an_interpreted_store_into_a_translated_block_is_seen():
         outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
     assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
     assert len(set(map(tuple, outcomes[0][1]))) > 3
+
+
+def test_inputs_into_code_after_an_interpreted_frame_end_are_seen():
+    """The frame's last instruction runs interpreted (a jump table the inputs re-point lands
+    mid-block), so the interpreter ends the frame and writes the next frame's inputs, one of
+    them into the first block's code: that block runs its new word, as on the reference.
+    (No other test failed with the stale marking after an interpreted frame end removed.)"""
+    program = [page0(isa.OP_LDA, DATA + 2), page0(isa.OP_STA, DATA + 5),
+               page0(isa.OP_B, DATA + 6, indirect=True), isa.RESET_OV_WORD, isa.RESET_OV_WORD]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        m.mem[DATA + 6] = CODE + 3                    # discovery's jump target: a block head
+        error, recorded, counts = fly(m, how, CODE + len(program), [CODE, DATA + 6],
+                                      [[word, CODE + 4] for word in PLANTED * 2], [DATA + 5],
+                                      None, 20)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
+    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
+    assert len(set(map(tuple, outcomes[0][1]))) > 3
+
+
+@pytest.mark.parametrize("transfer", ["B *pointer", "RCPY L,P"])
+def test_a_computed_transfer_onto_the_end_ends_the_frame(transfer):
+    """A frame ends when P reaches its end address (frames.py), also when a computed transfer
+    (a jump through a pointer, a COPY into P: ISA.md 3, 4.2) puts it there and translated code
+    follows the end address: that code must not run in the frame. (No test failed with the
+    end check after computed transfers removed from codegen.)"""
+    end = CODE + 4
+    jump = (page0(isa.OP_B, DATA + 6, indirect=True) if transfer == "B *pointer"
+            else isa.copy_word(RCPY, isa.P, isa.L))
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 1),
+               jump, page0(isa.OP_IM, DATA + 7), isa.memory_word(isa.OP_B, -5, relative=True)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        m.mem[DATA + 6], m.regs[isa.L] = end, end
+        error, recorded, counts = fly(m, how, end, [DATA], [[k] for k in range(6)],
+                                      [DATA + 1, DATA + 7], None, 20)
+        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
+    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
+    assert outcomes[0][1][-1][1] == machine_with(program, []).mem[DATA + 7]   # no IM ran
+
+
+def test_the_same_code_with_other_ranges_counts_to_the_new_ranges():
+    """Two flights of one code on one machine with ranges that place its words in other
+    slots (same number of ranges): the second flight's counts per range are those of its own
+    ranges (frames.py), as on the reference. (No test failed with the ranges check of a kept
+    translation removed.)"""
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_MUL, DATA + 1), isa.shift_word("SALD", 3),
+               page0(isa.OP_STA, DATA + 2)]
+    outcomes = []
+    for how in ("fast", "reference"):
+        m = machine_with(program, [])
+        for ranges in ({"a": (CODE, CODE + 1)}, {"a": (CODE + 2, CODE + 3)}):
+            error, recorded, counts = fly(m, how, CODE + len(program), [DATA],
+                                          [[k] for k in range(5)], [DATA + 2], ranges, 20)
+            outcomes.append((error, counts.tolist()))
+        outcomes.append(m.snapshot())
+    assert outcomes[:3] == outcomes[3:] and outcomes[0][1] != outcomes[1][1]
