@@ -44,6 +44,30 @@ def made(monkeypatch) -> list[int]:
     return made
 
 
+def agreed(program, inputs, words, records, *, end=None, ranges=None, budget=20, setup=None):
+    """Fly ``program`` (at CODE, to ``end``, by default the word after it) fast and on the
+    reference; assert that both leave the same error, recordings, counts per frame and
+    range, handler calls and machine; return that outcome (error, recorded, counts, calls,
+    snapshot)."""
+    outcomes = []
+    for how in ("fast", "reference"):
+        log = []
+        m = machine_with(program, log)
+        if setup:
+            setup(m)
+        error, recorded, counts = fly(m, how, CODE + len(program) if end is None else end,
+                                      inputs, words, records, ranges, budget)
+        outcomes.append((error, None if error else recorded.tolist(),
+                         None if error else counts.tolist(), log, m.snapshot()))
+    assert outcomes[0] == outcomes[1]
+    return outcomes[0]
+
+
+def planted(outcome) -> None:
+    """The flight ran to its end, and the words planted into its code made a difference."""
+    assert outcome[0] is None and len(set(map(tuple, outcome[1]))) > 3
+
+
 def loop_program(n_blocks: int) -> list[int]:
     """A loop of ``n_blocks`` blocks (LDA / ADD / STA, each block ended by a branch to the
     next word) and a jump back to its start."""
@@ -109,14 +133,8 @@ def test_a_long_straight_run_is_cut_into_blocks_of_at_most_max_words():
     assert [q for run in runs for q in run] == list(range(CODE, CODE + n))
     assert [len(run) for run in runs] == [blocks.MAX_WORDS] * 3 + [5]
     for budget in (n, blocks.MAX_WORDS + 7):
-        outcomes = []
-        for how in ("fast", "reference"):
-            m = machine_with(program, [])
-            error, recorded, counts = fly(m, how, CODE + n, [DATA], [[1], [0x7FFF], [0x8000]],
-                                          [DATA + 3], {"r": (CODE + 100, CODE + 300)}, budget)
-            outcomes.append((error, None if error else (recorded.tolist(), counts.tolist()),
-                             m.snapshot()))
-        assert outcomes[0] == outcomes[1]
+        agreed(program, [DATA], [[1], [0x7FFF], [0x8000]], [DATA + 3],
+               ranges={"r": (CODE + 100, CODE + 300)}, budget=budget)
 
 
 # ------------------------------------------------------------------ the disk cache
@@ -221,14 +239,8 @@ def test_code_after_a_handler_call_at_the_start_is_translated():
     runs = blocks.discover(blocks.Code(m.mem), CODE, CODE + len(program),
                            np.zeros(65536, np.int64))
     assert runs == [[CODE + 1, CODE + 2, CODE + 3], [CODE + 4], [CODE + 5]]
-    outcomes = []
-    for how in ("fast", "reference"):
-        log = []
-        m = machine_with(program, log)
-        error, recorded, counts = fly(m, how, CODE + len(program), [DATA + 1],
-                                      [[0x7000], [0x1234], [0x0FFF]], [DATA + 2], None, 50)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), log, m.snapshot()))
-    assert outcomes[0] == outcomes[1]
+    outcome = agreed(program, [DATA + 1], [[0x7000], [0x1234], [0x0FFF]], [DATA + 2])
+    assert outcome[0] is None and len(outcome[3]) == 3          # the handler ran each frame
 
 
 # ------------------------------------------------------------------ adversarial programs
@@ -351,16 +363,9 @@ def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch):
                page0(isa.OP_ADD, DATA + 8), page0(isa.OP_STA, DATA + 9),
                isa.memory_word(isa.OP_IM, -3, relative=True), isa.branch_word("BAN", 2),
                page0(isa.OP_SUB, DATA + 10), page0(isa.OP_STA, DATA + 11)]
-    outcomes = []
-    for how in ("fast", "reference"):
-        log = []
-        m = machine_with(program, log)
-        error, recorded, counts = fly(m, how, CODE + len(program), [DATA + 8],
-                                      np.arange(12).reshape(12, 1) * 0x1357,
-                                      [DATA + 9, DATA + 11], {"r": (CODE + 2, CODE + 5)}, 50)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), log, m.snapshot()))
-    assert outcomes[0] == outcomes[1]
-    assert len(translations) == 2
+    outcome = agreed(program, [DATA + 8], np.arange(12).reshape(12, 1) * 0x1357,
+                     [DATA + 9, DATA + 11], ranges={"r": (CODE + 2, CODE + 5)})
+    assert outcome[0] is None and len(translations) == 2
     ((_, volatile, _),) = translate._LAST.values()
     assert volatile == {CODE + 1}
 
@@ -406,15 +411,10 @@ def test_a_computed_store_into_code_is_seen(mode, where):
     middle = isa.RESET_OV_WORD if where == "own block" else isa.branch_word("BNO", 1)
     program = [page0(isa.OP_LDX, DATA + 1), page0(isa.OP_LDA, DATA), store, middle,
                page0(isa.OP_LDA, DATA + 2), page0(isa.OP_STA, DATA + 5)]
-    outcomes = []
-    for how in ("fast", "reference"):
-        m = machine_with(program, [])
+
+    def setup(m):
         m.mem[DATA + 1], m.mem[DATA + 6], m.regs[isa.X2] = target, target, target
-        error, recorded, counts = fly(m, how, CODE + len(program), [DATA],
-                                      [[word] for word in PLANTED * 2], [DATA + 5], None, 20)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
-    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
-    assert len(set(map(tuple, outcomes[0][1]))) > 3          # the planted words did differ
+    planted(agreed(program, [DATA], [[word] for word in PLANTED * 2], [DATA + 5], setup=setup))
 
 
 def test_an_input_word_into_code_is_seen_in_one_call():
@@ -424,14 +424,7 @@ def test_an_input_word_into_code_is_seen_in_one_call():
     marking of such blocks stale removed from ``_fly``.)"""
     program = [page0(isa.OP_LDA, DATA + 2), page0(isa.OP_ADD, DATA + 1),
                page0(isa.OP_STA, DATA + 5)]
-    outcomes = []
-    for how in ("fast", "reference"):
-        m = machine_with(program, [])
-        error, recorded, counts = fly(m, how, CODE + len(program), [CODE + 1],
-                                      [[word] for word in PLANTED * 2], [DATA + 5], None, 20)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
-    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
-    assert len(set(map(tuple, outcomes[0][1]))) > 3
+    planted(agreed(program, [CODE + 1], [[word] for word in PLANTED * 2], [DATA + 5]))
 
 
 def test_an_interpreted_store_into_a_translated_block_is_seen():
@@ -444,16 +437,11 @@ def test_an_interpreted_store_into_a_translated_block_is_seen():
                isa.RESET_OV_WORD, isa.memory_word(isa.OP_STA, 3, relative=True),
                isa.branch_word("BNO", 1), isa.RESET_OV_WORD, page0(isa.OP_LDA, DATA + 2),
                page0(isa.OP_STA, DATA + 5)]
-    outcomes = []
-    for how in ("fast", "reference"):
-        m = machine_with(program, [])
+
+    def setup(m):
         m.mem[DATA + 6] = CODE + 2                    # discovery's jump target: a block head
-        error, recorded, counts = fly(m, how, CODE + len(program), [DATA, DATA + 6],
-                                      [[word, CODE + 3] for word in PLANTED * 2], [DATA + 5],
-                                      None, 20)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
-    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
-    assert len(set(map(tuple, outcomes[0][1]))) > 3
+    planted(agreed(program, [DATA, DATA + 6], [[word, CODE + 3] for word in PLANTED * 2],
+                   [DATA + 5], setup=setup))
 
 
 def test_inputs_into_code_after_an_interpreted_frame_end_are_seen():
@@ -463,16 +451,11 @@ def test_inputs_into_code_after_an_interpreted_frame_end_are_seen():
     (No other test failed with the stale marking after an interpreted frame end removed.)"""
     program = [page0(isa.OP_LDA, DATA + 2), page0(isa.OP_STA, DATA + 5),
                page0(isa.OP_B, DATA + 6, indirect=True), isa.RESET_OV_WORD, isa.RESET_OV_WORD]
-    outcomes = []
-    for how in ("fast", "reference"):
-        m = machine_with(program, [])
+
+    def setup(m):
         m.mem[DATA + 6] = CODE + 3                    # discovery's jump target: a block head
-        error, recorded, counts = fly(m, how, CODE + len(program), [CODE, DATA + 6],
-                                      [[word, CODE + 4] for word in PLANTED * 2], [DATA + 5],
-                                      None, 20)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
-    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
-    assert len(set(map(tuple, outcomes[0][1]))) > 3
+    planted(agreed(program, [CODE, DATA + 6], [[word, CODE + 4] for word in PLANTED * 2],
+                   [DATA + 5], setup=setup))
 
 
 @pytest.mark.parametrize("transfer", ["B *pointer", "RCPY L,P"])
@@ -486,15 +469,13 @@ def test_a_computed_transfer_onto_the_end_ends_the_frame(transfer):
             else isa.copy_word(RCPY, isa.P, isa.L))
     program = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 1),
                jump, page0(isa.OP_IM, DATA + 7), isa.memory_word(isa.OP_B, -5, relative=True)]
-    outcomes = []
-    for how in ("fast", "reference"):
-        m = machine_with(program, [])
+
+    def setup(m):
         m.mem[DATA + 6], m.regs[isa.L] = end, end
-        error, recorded, counts = fly(m, how, end, [DATA], [[k] for k in range(6)],
-                                      [DATA + 1, DATA + 7], None, 20)
-        outcomes.append((error, recorded.tolist(), counts.tolist(), m.snapshot()))
-    assert outcomes[0] == outcomes[1] and outcomes[0][0] is None
-    assert outcomes[0][1][-1][1] == machine_with(program, []).mem[DATA + 7]   # no IM ran
+    outcome = agreed(program, [DATA], [[k] for k in range(6)], [DATA + 1, DATA + 7], end=end,
+                     setup=setup)
+    assert outcome[0] is None
+    assert outcome[1][-1][1] == machine_with(program, []).mem[DATA + 7]       # no IM ran
 
 
 def test_the_same_code_with_other_ranges_counts_to_the_new_ranges():
