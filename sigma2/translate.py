@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import threading
 from collections import OrderedDict
 from pathlib import Path
 
@@ -84,14 +85,15 @@ def _stamp(key: bytes, tm) -> str:
 def _object_code(key: bytes, ir_text, tm) -> bytes:
     """The optimised object code of the IR ``ir_text()``: from the disk cache if a file there
     holds it whole (its SHA-256 first: a truncated or corrupt file is compiled again), else
-    compiled and written there atomically (a cache that cannot be written is skipped)."""
+    compiled and written there atomically (a cache that cannot be written is skipped, and with
+    no home directory there is none)."""
     try:
         path = cache_directory() / f"blocks-{_stamp(key, tm)}.o"
     except RuntimeError:                # no home directory (Path.home): nowhere to keep it
-        path = Path(os.devnull) / "blocks.o"        # reads and writes fail: compiled each time
+        path = None
     try:
-        kept = path.read_bytes()
-        if hashlib.sha256(kept[32:]).digest() == kept[:32]:
+        kept = path.read_bytes() if path else b""
+        if kept and hashlib.sha256(kept[32:]).digest() == kept[:32]:
             return kept[32:]
     except OSError:
         pass
@@ -101,13 +103,14 @@ def _object_code(key: bytes, ir_text, tm) -> bytes:
     builder = llvm.create_pass_builder(tm, llvm.create_pipeline_tuning_options(speed_level=2))
     builder.getModulePassManager().run(module, builder)
     code = tm.emit_object(module)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        partial = path.with_suffix(f".{os.getpid()}.tmp")
-        partial.write_bytes(hashlib.sha256(code).digest() + code)
-        os.replace(partial, path)
-    except OSError:
-        pass
+    if path:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            partial = path.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp")
+            partial.write_bytes(hashlib.sha256(code).digest() + code)
+            os.replace(partial, path)
+        except OSError:
+            pass
     return code
 
 
