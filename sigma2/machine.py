@@ -31,8 +31,9 @@ from sigma2.state import (MAX_BUDGET, N_COUNTERS, N_FLAGS, Counter, Counts, Flag
 from sigma2.timing import DEFAULT_TIMING, TimingModel
 
 DEFAULT_BUDGET_FAST = 100_000_000
-"""``run(fast=True)``'s instruction budget when none is given (about half a second at the
-~200 M instructions/s of tools/bench/mips.py; longer on a loaded machine)."""
+"""``run(fast=True)``'s instruction budget when none is given: at most about half a second,
+at the ~200 M instructions/s of the compiled interpreter (tools/bench/mips.py); a run that goes
+on translated (``sigma2.tiers``) takes much less, and a loaded machine longer."""
 DEFAULT_BUDGET_REFERENCE = 1_000_000
 """``run(fast=False)``'s instruction budget when none is given (a few seconds)."""
 
@@ -193,7 +194,7 @@ class Machine:
         ``max_instructions`` have executed; a machine fault raises ``MachineFault``.
 
         A run is always bounded, so that a runaway program cannot hang the caller:
-        ``max_instructions=None`` means ``DEFAULT_BUDGET_FAST`` (10^8, about half a second) on
+        ``max_instructions=None`` means ``DEFAULT_BUDGET_FAST`` (10^8, at most about half a second) on
         the fast path and ``DEFAULT_BUDGET_REFERENCE`` (10^6, a few seconds) on the reference
         one, and a run that spends it returns ``StopReason.BUDGET``. Ctrl-C (SIGINT) raises
         ``KeyboardInterrupt`` within a fraction of a second, at an instruction boundary
