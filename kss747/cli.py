@@ -15,6 +15,9 @@ from sigma2.errors import Sigma2Error
 
 DEFAULT_SECONDS = 60.0
 """s: the main job's flight time."""
+ENGINES = {"reference": "reference interpreter", "fast": "fast interpreter",
+           "translated": "fast interpreter, then translated (sigma2.tiers)"}
+"""How the summary names ``Flight.interpreter``."""
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -155,7 +158,7 @@ def format_summary(flight) -> str:
     if "trim" in flight.meta:
         lines.append(f"trim            : {flight.meta['trim']}")
     lines.append(f"frames          : {flight.frames} x 50 ms = {flight.frames * FRAME_S:g} s, "
-                 f"{flight.interpreter} interpreter")
+                 f"{ENGINES[flight.interpreter]}")
     peaks = []
     for s in V.COMMANDS:
         x = flight.si[s]

@@ -200,7 +200,9 @@ class Flight:
     range_names names of the ``counts`` ranges (the image's sections, then "other")
     saturated  {input symbol: bool[F]} frames clipped (only with saturate=True; else all False)
     scenario   the scenario's name; ``meta``: its History.meta; ``history``: the History
-    interpreter "fast" | "reference"; ``memory``: uint16[65536] after the last frame
+    interpreter "reference", "fast" (the compiled interpreter) or "translated" (the compiled
+               interpreter, then the translated code: ``sigma2.tiers``); ``memory``:
+               uint16[65536] after the last frame
     geometry   the motion base the legs are computed for (``kss747.platform``)
     profile    None, or with ``fly(..., profile=True)`` int64[65536, N_COUNTS]: the same
                counters per instruction address, summed over the flight (``Machine.profile``)
@@ -391,6 +393,16 @@ def fly_words(addresses, words, record, *, image: KssImage | None = None, fast: 
                              runs[0].range_names, frames)
 
 
+def _engine(machine: Machine, fast: bool) -> str:
+    """Which engine flew a fresh machine: "reference", "fast", or "translated" once the
+    flight went past ``sigma2.tiers.TRANSLATE_AFTER`` instructions."""
+    if not fast:
+        return "reference"
+    from sigma2 import tiers                # numba is imported only for a fast flight
+    ran_translated = machine.profile is None and machine.instructions > tiers.TRANSLATE_AFTER
+    return "translated" if ran_translated else "fast"
+
+
 def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate: bool = False,
         progress: Callable[[int], None] | None = None, image: KssImage | None = None,
         profile: bool = False) -> Flight:
@@ -420,7 +432,7 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
                   legs=limits.lengths.copy(), limits=limits,
                   counts=run.counts, range_names=run.range_names, saturated=saturated,
                   scenario=sc.name, meta=dict(history.meta), history=history,
-                  interpreter="fast" if fast else "reference", memory=machine.mem.copy(),
+                  interpreter=_engine(machine, fast), memory=machine.mem.copy(),
                   geometry=geometry, profile=machine.profile)
 
 

@@ -273,3 +273,18 @@ def test_a_cold_flight_cache_prints_no_jsbsim_banner_under_clirunner(tmp_path, m
     assert "JSBSim Flight Dynamics Model" not in result.output and "startup" not in result.output
     assert result.stderr == ""
     assert [p.name.startswith("flown-") for p in tmp_path.iterdir()] == [True]   # it was cold
+
+
+def test_the_summary_names_the_engines_that_flew():
+    """A flight past ``sigma2.tiers.TRANSLATE_AFTER`` instructions (600 s: 9.3e6) goes on
+    translated, and says so; 60 s (0.93e6) stays on the fast interpreter."""
+    from kss747 import harness
+    from sigma2 import tiers
+    assert harness.fly("aileron-step", 60.0).interpreter == "fast"
+    long = harness.fly("aileron-step", 600.0)
+    assert long.interpreter == "translated"
+    assert long.counts[..., 0].sum() > tiers.TRANSLATE_AFTER
+    assert harness.fly("aileron-step", 600.0, profile=True).interpreter == "fast"
+    result = CliRunner().invoke(main, ["fly", "--scenario", "aileron-step", "--seconds", "600"])
+    assert result.exit_code == 0
+    assert "12000 x 50 ms = 600 s, fast interpreter, then translated" in result.output
