@@ -196,8 +196,8 @@ class Machine:
         A run is always bounded, so that a runaway program cannot hang the caller:
         ``max_instructions=None`` means ``DEFAULT_BUDGET_FAST`` (10^8, at most about half a
         second) on the fast path and ``DEFAULT_BUDGET_REFERENCE`` (10^6, a few seconds) on the
-        reference one, and a run that spends it returns ``StopReason.BUDGET``. Ctrl-C (SIGINT) raises
-        ``KeyboardInterrupt`` within a fraction of a second, at an instruction boundary
+        reference one, and a run that spends it returns ``StopReason.BUDGET``. Ctrl-C (SIGINT)
+        raises ``KeyboardInterrupt`` within a fraction of a second, at an instruction boundary
         (``sigma2.interrupts``). ``on_step(p, word)``, a tracer called after each instruction
         with its address and word (None if P was outside memory), needs the reference
         interpreter (``fast=False``).
