@@ -171,8 +171,9 @@ CHUNK_FRAMES = 2_000
 """Frames per frame-runner call on the fast path when a progress callback is given."""
 REFERENCE_CHUNK_FRAMES = 100
 """The same on the reference path (about a second of it)."""
-FAST_SECOND_FRAMES = 20_000
-"""About a second of frames on the fast path (including the start of the run)."""
+FAST_SECOND_FRAMES = 300_000
+"""About a second of frames on the fast path, interpreted then translated (a flight-hour,
+72,000 frames, takes 0.22 s through ``fly``: tools/bench/kss_mips.py)."""
 
 
 def shows_progress(frames: int, fast: bool) -> bool:
