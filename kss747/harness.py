@@ -400,8 +400,7 @@ def _engine(machine: Machine, fast: bool) -> str:
     if not fast:
         return "reference"
     from sigma2 import tiers                # numba is imported only for a fast flight
-    ran_translated = machine.profile is None and machine.instructions > tiers.TRANSLATE_AFTER
-    return "translated" if ran_translated else "fast"
+    return "translated" if tiers.ran_translated(machine) else "fast"
 
 
 def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate: bool = False,

@@ -11,7 +11,8 @@ profile or less than 64K words stay in the interpreter, which alone counts per a
 """
 from __future__ import annotations
 
-from typing import Callable
+from contextlib import contextmanager
+from typing import Callable, Iterator
 
 from sigma2 import cpu, fast, translate
 from sigma2.state import Counter, MachineState, StopReason
@@ -20,10 +21,32 @@ TRANSLATE_AFTER = 2_000_000
 """Instructions a machine runs interpreted before it runs translated (about 10 ms)."""
 
 
+def _eligible(m: MachineState) -> bool:
+    """No per-address profile and 64K words: ``m`` may run translated."""
+    return m.profile is None and m.memory_words == translate.MEMORY
+
+
 def translates(m: MachineState) -> bool:
     """Whether the next compiled call on ``m`` runs translated."""
-    return (m.profile is None and m.memory_words == translate.MEMORY
-            and int(m.counts[Counter.INSTRUCTIONS]) >= TRANSLATE_AFTER)
+    return _eligible(m) and int(m.counts[Counter.INSTRUCTIONS]) >= TRANSLATE_AFTER
+
+
+def ran_translated(m: MachineState) -> bool:
+    """Whether ``m``, run on the fast path from zero counts, has run translated code (it went
+    past ``TRANSLATE_AFTER`` instructions)."""
+    return _eligible(m) and int(m.counts[Counter.INSTRUCTIONS]) > TRANSLATE_AFTER
+
+
+@contextmanager
+def translating_after(instructions: int) -> Iterator[None]:
+    """``TRANSLATE_AFTER`` set to ``instructions`` inside the block (benchmarks: 0 translates
+    from the first instruction, ``state.MAX_BUDGET`` never), restored after it."""
+    global TRANSLATE_AFTER
+    threshold, TRANSLATE_AFTER = TRANSLATE_AFTER, instructions
+    try:
+        yield
+    finally:
+        TRANSLATE_AFTER = threshold
 
 
 def run(m: MachineState, **arguments) -> tuple[int, int, int]:
@@ -32,7 +55,7 @@ def run(m: MachineState, **arguments) -> tuple[int, int, int]:
     caller calls again, as after any slice)."""
     if translates(m):
         return translate.run(m, **arguments)
-    if m.profile is None and m.memory_words == translate.MEMORY:
+    if _eligible(m):
         left = TRANSLATE_AFTER - int(m.counts[Counter.INSTRUCTIONS])
         arguments["slice_size"] = min(arguments.get("slice_size") or fast.SLICE, left)
     return fast.run(m, **arguments)

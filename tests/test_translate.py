@@ -320,7 +320,11 @@ def test_the_tier_is_the_machines_own_count(monkeypatch):
     assert not tiers.translates(m)
     m.run(max_instructions=1500)
     assert calls == ["sigma2.fast", "sigma2.translate"] and m.instructions == 1500
-    assert tiers.translates(m)
+    assert tiers.translates(m) and tiers.ran_translated(m)
+    with pytest.raises(KeyError), tiers.translating_after(10**12):
+        assert not tiers.translates(m) and not tiers.ran_translated(m)
+        raise KeyError
+    assert tiers.TRANSLATE_AFTER == 1000
     m.enable_profile()
     assert not tiers.translates(m)
     small = Machine(memory_words=4096)

@@ -63,17 +63,12 @@ class FrameLoop:
         words = self.words[:frames]
         m = Machine()
         m.mem[:] = self.image.memory
-        threshold = tiers.TRANSLATE_AFTER
-        if not translated:
-            tiers.TRANSLATE_AFTER = MAX_BUDGET
-        try:
+        with tiers.translating_after(tiers.TRANSLATE_AFTER if translated else MAX_BUDGET):
             wall, cpu = time.perf_counter(), time.thread_time()
             run_frames(m, harness.FRAME_START, harness.FRAME_END, self.addresses, words,
                        self.record, ranges=self.image.sections,
                        budget_per_frame=harness.BUDGET_PER_FRAME, fast=True)
             cpu, wall = time.thread_time() - cpu, time.perf_counter() - wall
-        finally:
-            tiers.TRANSLATE_AFTER = threshold
         return Timed(m.instructions, len(words), wall, cpu)
 
 

@@ -28,11 +28,8 @@ LOOP = [isa.memory_word(isa.OP_LDA, IN), isa.memory_word(isa.OP_MUL, K), isa.shi
 
 def rate(fast: bool, instructions: int, translate_after: int = tiers.TRANSLATE_AFTER) -> float:
     """Instructions per second over a run of ``instructions`` (a multiple of the loop)."""
-    threshold, tiers.TRANSLATE_AFTER = tiers.TRANSLATE_AFTER, translate_after
-    try:
+    with tiers.translating_after(translate_after):
         return _rate(fast, instructions)
-    finally:
-        tiers.TRANSLATE_AFTER = threshold
 
 
 def _rate(fast: bool, instructions: int) -> float:
