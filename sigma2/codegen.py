@@ -293,16 +293,16 @@ class _Blocks:
             ea = self._address(q, d)
             if d.handler == isa.OP_S and not d.word & (isa.SHIFT_X | isa.SHIFT_B):
                 counts[N_SHIFT] += d.word & isa.SHIFT_COUNT_MASK
-            self._execute(q, d, ea, slot)
+            taken = self._execute(q, d, ea, slot)
             if blocks.stores(d):
                 self._store_check(number, d, ea, slot, counts, q)
         self._account(slot, counts)
         q = block[-1]
         after = (q + 1) & isa.WORD_MASK
         if d.handler == isa.OP_BC:
-            taken, not_taken = f.fn.append_basic_block(), f.fn.append_basic_block()
-            b.cbranch(self._taken, taken, not_taken)
-            b.position_at_end(taken)
+            taken_block, not_taken = f.fn.append_basic_block(), f.fn.append_basic_block()
+            b.cbranch(taken, taken_block, not_taken)
+            b.position_at_end(taken_block)
             self._goto(d.field)
             b.position_at_end(not_taken)
             self._goto(after)
@@ -364,9 +364,9 @@ class _Blocks:
             ea = f.mask(f.b.add(ea, f.get("x1")))
         return ea
 
-    def _execute(self, q: int, d: blocks.Decoded, ea, slot: int) -> None:
+    def _execute(self, q: int, d: blocks.Decoded, ea, slot: int) -> ir.Value | None:
         """One instruction (P is set by the block's continuation, or here if it computes
-        it)."""
+        it); a branch returns its condition (an i1) for the continuation."""
         f, b, w, h = self.f, self.f.b, d.word, d.handler
         nxt = (q + 1) & isa.WORD_MASK
         if h == isa.OP_LDA:
@@ -406,7 +406,7 @@ class _Blocks:
             cond = isa.BRANCHES[(w >> 9) & 7]
             if cond.increments_x1:
                 f.set("x1", f.mask(b.add(f.get("x1"), _c(1))))
-            self._taken = f.branch_taken(cond.predicates)
+            return f.branch_taken(cond.predicates)
         elif h == fast.H_RESET_OV:
             f.set("ov", _c(0))
         elif h == isa.OP_S:
