@@ -295,13 +295,15 @@ jit.StampedLocator.register(__file__, fast, codegen, layout, state,   # compiled
 @njit(cache=True)
 def _fly(job, tables, slice_size):
     """``fast.py``'s loop (a ``job.Job`` for ``slice_size`` instructions at most; its status)
-    through the compiled blocks (``tables``): what they leave at a word where no block starts,
-    or at a block they refuse (stale, or past the limit), runs in the interpreter, one
-    instruction at a time."""
+    through the compiled blocks (``tables``): runs of blocks from P while they fit, everything
+    else in the interpreter: a frame's start and end (its inputs written, P := START; its
+    record read, the next frame begun: a call of no instructions, so the frame loop is the
+    interpreter's alone), and one instruction at a time where no block starts, or at a block
+    they refuse (stale, or past the limit)."""
     mem, regs, flags, control = job.mem, job.regs, job.flags, job.control
     inputs, block_at, region_of, valid = (job.input_addresses, tables.block_at,
                                           tables.region_of, tables.valid)
-    start, until, budget = control[START], control[UNTIL], control[BUDGET]
+    until, budget = control[UNTIL], control[BUDGET]
     state = np.zeros(codegen.STATE_WORDS, dtype=np.int64)
     total = np.zeros(N_COUNTERS, dtype=np.int64)
     stride = job.frame_counts.shape[1] * job.frame_counts.shape[2]
@@ -310,18 +312,12 @@ def _fly(job, tables, slice_size):
     _recheck_all(mem, tables)
     while control[FRAME] < job.input_words.shape[0]:
         frame, executed = control[FRAME], control[EXECUTED]
-        if executed < 0:
-            for j in range(inputs.shape[0]):
-                mem[inputs[j]] = job.input_words[frame, j]
+        if executed < 0 or (executed > 0 and regs[isa.P] == until):
+            status = _INTERPRET(job, 0)         # a frame's end and the next one's start
             _stale(inputs, tables)
-            if start >= 0:
-                regs[isa.P] = start
-            control[EXECUTED] = 0
-            continue
-        if executed > 0 and regs[isa.P] == until:
-            for j in range(job.record_addresses.shape[0]):
-                job.recorded[frame, j] = mem[job.record_addresses[j]]
-            control[FRAME], control[EXECUTED] = frame + 1, -1
+            if status != STATUS_SLICE:
+                break
+            status = STATUS_DONE
             continue
         if left <= 0:
             status = STATUS_SLICE
