@@ -1,22 +1,25 @@
 """Every handler as the block translator emits it (``codegen.py`` with the kernel library of
-``kernels.py`` linked in and LLVM's folding of each word's fields) against ``semantics.execute``
-and ``alu.py``: exhaustively over one 16-bit operand with the others sampled, every shift
-count, every COPY code, every branch predicate over every indicator and register sign case,
-every address mode.
+``kernels.py`` linked in and LLVM's folding of each word's fields), and ``semantics.execute``
+over ``alu.py`` as the interpreter compiles it, against ``oracle``: ISA.md 3-6 restated here
+with numpy, vectorised over the cases and by other algorithms than ``alu.py``'s (overflow by
+the operands' and the result's signs, SUB as a signed difference, the left-shift overflow in
+closed form, the divide by ``fmod``). Exhaustively over one 16-bit operand with the others
+sampled, every shift count, every COPY code, every branch predicate over every indicator and
+register sign case, every address mode.
 
 Each instruction word is translated as a block of its own (``translate.Translation``) and run
 directly (``translate._call_blocks``) for every case: registers and indicators in, the operand
 word planted at its effective address; out come the registers, P, the word at that address
-(a store) and the block's counts. The expected values come from ``semantics.execute`` over
-``alu.py``, compiled by numba exactly as the interpreter compiles it (the handler chosen at run
-time, nothing folded), for the millions of cases, and run as plain Python for a random sample
-of them, so that numba's integers are held to Python's too.
+(a store) and the block's counts. ``semantics.execute`` runs the same cases compiled by numba
+(the handler chosen at run time, nothing folded) and, for a random sample, as plain Python, so
+that numba's integers are held to Python's too.
 
-What these tests guard is the translator's own part: the wiring of each call (operand loads,
-registers in and out, the store, the count of indexed shift positions, the branch's
-continuation, the address modes) and the kernel library (one wrapper per handler, linked and
-inlined). A wrong rule in ``alu.py`` itself moves every engine alike; ``test_isa_rules.py``
-(expected values from ISA.md, on all three engines) is what catches that.
+So a broken rule fails here three ways: a kernel of ``alu.py`` or a case of
+``semantics.execute`` (both engines against the oracle), the translator's own part (the wiring
+of each call: operand loads, registers in and out, the store, the count of indexed shift
+positions, the branch's continuation, the address modes) and the kernel library (one wrapper
+per handler, linked and inlined). ``test_isa_rules.py`` holds the rules to ISA.md's examples
+on every engine; ``test_translate.py`` holds whole programs to both interpreters.
 """
 from __future__ import annotations
 
@@ -26,7 +29,8 @@ import numpy as np
 import pytest
 from numba import njit
 
-from sigma2 import alu, blocks, codegen, isa, jit, predecode, semantics, translate  # noqa: F401
+# jit: registers alu.py's kernels with numba, for _expect
+from sigma2 import blocks, codegen, isa, jit, predecode, semantics, translate  # noqa: F401
 from sigma2.timing import instruction_cycles
 
 CODE = 0x1000                 # word k at CODE + 2k: no block follows another
@@ -100,6 +104,167 @@ def python_expect(case) -> list[int]:
     return [*r[:9], r[9] if h in semantics.STORES else c[PLANTED]]
 
 
+# ------------------------------------------------------------------ the oracle (ISA.md 3-6)
+M16 = 0xFFFF
+
+
+def bit(k: int) -> int:
+    """Bit ``k`` of a word in Sigma numbering (bit 0 the most significant)."""
+    return 0x8000 >> k
+
+
+def signed16(v):
+    return np.where(v & 0x8000, v - 0x10000, v)
+
+
+def out_of_range(v):
+    """A signed result outside -32768..32767: OV."""
+    return ((v < -0x8000) | (v > 0x7FFF)).astype(np.int64)
+
+
+def operand_address(w: int, q: int, x1, x2, pointer):
+    """ISA.md 3: R = 1: P_instr + sext9(bits 7-15), else D (+ X2 if S); I: M[base] (the
+    word ``pointer`` planted there); X: + X1; all mod 2^16."""
+    if w & bit(4):
+        base = np.full_like(x1, (q + (w & 0x1FF) - (0x200 if w & bit(7) else 0)) & M16)
+    else:
+        base = (w & 0xFF) + (x2 if w & bit(7) else 0)
+    base = np.where(w & bit(5), pointer, base & M16)
+    return (base + (x1 if w & bit(6) else 0)) & M16
+
+
+def branch_target(w: int, q: int) -> int:
+    """ISA.md 4.1: P_instr + sext9(bits 7-15)."""
+    return (q + (w & 0x1FF) - (0x200 if w & bit(7) else 0)) & M16
+
+
+def _shift(w: int, e, a, x1, x2):
+    """ISA.md 4.3 (E, A, OV set, positions); the left-shift overflow in closed form: the
+    count + 1 bits that pass through the sign position (the original's top ones, then the
+    zeros shifted in) are not all the sign."""
+    name = isa.SHIFTS[(w >> 5) & 7].mnemonic
+    count = ((w & 0x1F) + (x1 if w & bit(6) else 0) + (x2 if w & bit(7) else 0)) % 32
+    count = np.broadcast_to(count, a.shape).astype(np.uint64)
+    width = np.uint64(32 if name.endswith("D") else 16)
+    value = ((e << 16) | a if name.endswith("D") else a).astype(np.uint64)
+    mask = (np.uint64(1) << width) - np.uint64(1)
+    ov = np.zeros_like(a)
+    if name.startswith("SC"):                        # rotate
+        turn = count % width if name[2] == "L" else (width - count % width) % width
+        value = ((value << turn) | (value >> (width - turn))) & mask
+    elif name[2] == "L":                             # arithmetic left
+        passed = (value << count) >> (width - np.uint64(1))
+        ones = (np.uint64(1) << (count + np.uint64(1))) - np.uint64(1)
+        sign = value >> (width - np.uint64(1))
+        ov = (passed != np.where(sign == 1, ones, np.uint64(0))).astype(np.int64)
+        value = (value << count) & mask
+    else:                                            # arithmetic right: the sign copied
+        signed = value.astype(np.int64) - np.where(value >> (width - np.uint64(1)),
+                                                   np.int64(1) << width.astype(np.int64), 0)
+        value = (signed >> count.astype(np.int64)).astype(np.uint64) & mask
+    value = value.astype(np.int64)
+    if width == 32:
+        e = value >> 16
+    return e, value & M16, ov, count.astype(np.int64)
+
+
+def _copy(w: int, regs: dict, c):
+    """ISA.md 4.2: (destination, r, C, OV set or None)."""
+    f, plus_c, plus_one, clear = (w >> 10) & 3, w & bit(6), w & bit(7), w & bit(8)
+    dst, src = (w >> 4) & 7, w & 7
+    order = ("z", "p", "l", "t", "x1", "x2", "e", "a")
+    s = regs[order[src]]
+    if w & bit(12):
+        s = ~s & M16
+    d = np.zeros_like(s) if clear else regs[order[dst]]
+    carry_in = (c if plus_c else 0) + (1 if plus_one else 0)
+    combined = (s & d, s | d, s ^ d, s + d)[f]
+    r = (combined + carry_in) & M16
+    if f != 3:
+        return order[dst], r, None, None
+    return (order[dst], r, (d + s + carry_in > M16) * 1,
+            out_of_range(signed16(d) + signed16(s) + carry_in))
+
+
+def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
+    """What ISA.md says each case gives, in ``_run``'s result columns: the word M[EA] is the
+    planted one (the EA column: where the case planted it, ``operand_address``'s)."""
+    out = np.zeros((len(cases), RESULT), dtype=np.int64)
+    for w in np.unique(cases[:, WORD]):
+        rows = cases[:, WORD] == w
+        part = cases[rows]
+        w, q = int(w), int(part[0, Q])
+        regs = {name: part[:, REGS + k].copy() for k, name in enumerate(REGISTERS)}
+        regs.update(z=np.zeros(len(part), dtype=np.int64), p=np.full(len(part), (q + 1) & M16))
+        a, e, x1, ov, c = regs["a"], regs["e"], regs["x1"], regs["ov"], regs["c"]
+        ea, ew = part[:, EA], part[:, PLANTED]
+        cell, positions, op = ew.copy(), np.zeros(len(part), dtype=np.int64), w >> 12
+        name = isa.CLASSES[op].mnemonic
+        if name == "LDA":
+            regs["a"] = ew
+        elif name == "LDX":
+            regs["x1"] = ew
+        elif name == "STA":
+            cell = a
+        elif name == "AND":
+            regs["a"] = a & ew
+        elif name == "ADD":                 # OV: like signs in, the other sign out
+            r = (a + ew) & M16
+            regs["a"], regs["c"] = r, (a + ew) >> 16
+            regs["ov"] = ov | ((~(a ^ ew) & (a ^ r) & 0x8000) != 0)
+        elif name == "SUB":                 # the signed difference out of range
+            regs["a"], regs["c"] = (a - ew) & M16, (a >= ew).astype(np.int64)
+            regs["ov"] = ov | out_of_range(signed16(a) - signed16(ew))
+        elif name == "CP":
+            regs["c"], regs["ov"] = (a == ew) * 1, (signed16(a) < signed16(ew)) * 1
+        elif name == "IM":
+            cell, regs["c"] = (ew + 1) & M16, (ew == M16) * 1
+            regs["ov"] = ov | (ew == 0x7FFF)
+        elif name == "MUL":                 # the unsigned product, corrected for the signs
+            product = (a * ew - np.where(a & 0x8000, ew << 16, 0)
+                       - np.where(ew & 0x8000, a << 16, 0)) & 0xFFFFFFFF
+            regs["e"], regs["a"] = product >> 16, product & M16
+        elif name == "DIV":                 # C's division: fmod has the dividend's sign
+            dividend = (e << 16) | a
+            dividend = np.where(dividend & 0x80000000, dividend - (1 << 32), dividend)
+            divisor = signed16(ew)
+            safe = np.where(divisor == 0, 1, divisor)
+            remainder = np.fmod(dividend, safe)
+            quotient = (dividend - remainder) // safe
+            failed = (divisor == 0) | (quotient < -0x8000) | (quotient > 0x7FFF)
+            regs["e"] = np.where(failed, e, remainder & M16)
+            regs["a"] = np.where(failed, a, quotient & M16)
+            regs["ov"] = ov | failed
+        elif name == "B":
+            regs["p"] = ea
+        elif name == "BC":
+            branch = isa.BRANCHES[(w >> 9) & 7].mnemonic
+            if branch in ("BIX", "BXNO", "BXNC"):
+                regs["x1"] = x1 = (x1 + 1) & M16
+            taken = {"BNO": ov == 0, "BNC": c == 0, "BAZ": a == 0, "BEN": e >= 0x8000,
+                     "BAN": a >= 0x8000, "BIX": x1 >= 0x8000,
+                     "BXNO": (x1 >= 0x8000) & (ov == 0),
+                     "BXNC": (x1 >= 0x8000) & (c == 0)}[branch]
+            regs["p"] = np.where(taken, branch_target(w, q), regs["p"])
+        elif name == "RD":                  # RD X'C0'
+            assert w == isa.RESET_OV_WORD
+            regs["ov"] = np.zeros_like(ov)
+        elif name == "S":
+            regs["e"], regs["a"], overflow, positions = _shift(w, e, a, x1, regs["x2"])
+            regs["ov"] = ov | overflow
+        else:
+            dst, r, carry, overflow = _copy(w, regs, c)
+            regs[dst] = r
+            if carry is not None:
+                regs["c"], regs["ov"] = carry, ov | overflow
+        columns = [regs[name] for name in ("p",) + REGISTERS] + [cell]
+        out[rows, :10] = np.stack([np.broadcast_to(v, a.shape) for v in columns], axis=1)
+        out[rows, 10], out[rows, 11] = 1, cost[rows]
+        out[rows, 12], out[rows, 13] = name == "MUL", name == "DIV"
+        out[rows, 14], out[rows, 15] = positions, 1
+    return out
+
+
 def translated(words: list[int], tmp_path):
     """The words as single-word blocks at CODE + 2k, translated (compiled into tmp_path)."""
     mem = np.zeros(65536, dtype=np.uint16)
@@ -116,9 +281,10 @@ def translated(words: list[int], tmp_path):
 
 def check(words: list[int], make_cases, tmp_path, monkeypatch, sample: int = 2000) -> int:
     """Run every case of ``make_cases(k, q, fields) -> int64[n, COLUMNS]`` (columns as above,
-    HANDLER and WORD filled in here) for each word through its translated block; assert the
-    results equal ``_expect``'s and, for ``sample`` random cases, plain Python's. Returns the
-    number of cases."""
+    HANDLER and WORD filled in here) for each word through its translated block and through
+    ``semantics.execute``; assert that both give what ``oracle`` says and, for ``sample`` random
+    cases, that plain Python's ``semantics.execute`` gives what numba's does. Returns the number
+    of cases."""
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
     tr, mem, at = translated(words, tmp_path)
     parts = []
@@ -131,24 +297,27 @@ def check(words: list[int], make_cases, tmp_path, monkeypatch, sample: int = 200
     cost = np.concatenate([np.full(len(p), instruction_cycles(isa.decode(w)))
                            for p, w in zip(parts, words)])
     ours = np.zeros((len(cases), RESULT), dtype=np.int64)
-    expected = np.zeros_like(ours)
+    interpreted = np.zeros_like(ours)
     _run(tr.functions, tr.region_of, tr.valid, tr.block_at, mem, cases, ours)
-    _expect(cases, cost, expected)
-    bad = np.flatnonzero((ours != expected).any(axis=1))
-    assert not len(bad), describe(cases[bad[0]], ours[bad[0]], expected[bad[0]], len(bad))
+    _expect(cases, cost, interpreted)
+    expected = oracle(cases, cost)
+    for engine, got in (("translated", ours), ("semantics.execute", interpreted)):
+        bad = np.flatnonzero((got != expected).any(axis=1))
+        assert not len(bad), describe(engine, cases[bad[0]], got[bad[0]], expected[bad[0]],
+                                      len(bad))
     rng = np.random.default_rng(len(cases))
     for i in rng.choice(len(cases), min(sample, len(cases)), replace=False):
-        assert python_expect(cases[i]) == expected[i, :10].tolist(), cases[i]
+        assert python_expect(cases[i]) == interpreted[i, :10].tolist(), cases[i]
     return len(cases)
 
 
-def describe(case, ours, expected, n) -> str:
+def describe(engine: str, case, ours, expected, n) -> str:
     names = ["P", "L", "T", "X1", "X2", "E", "A", "OV", "C", "M[EA]", "instructions",
              "cycles", "MULs", "DIVs", "shifts", "executed"]
     diff = ", ".join(f"{name} {o:X} (expected {e:X})" for name, o, e in zip(names, ours, expected)
                      if o != e)
     regs = " ".join(f"{name}={int(v):04X}" for name, v in zip(REGISTERS, case[REGS:REGS + 8]))
-    return (f"{n} cases differ; first: word {int(case[WORD]):04X} at {int(case[Q]):04X} "
+    return (f"{engine}: {n} cases differ from the oracle; first: word {int(case[WORD]):04X} at {int(case[Q]):04X} "
             f"({regs}, EW {int(case[PLANTED]):04X}): {diff}")
 
 
@@ -189,7 +358,7 @@ TWO_OPERANDS = [isa.OP_AND, isa.OP_ADD, isa.OP_SUB, isa.OP_CP]
                                                  TWO_OPERANDS])
 def test_a_and_every_operand_word(op, tmp_path, monkeypatch):
     """A op EW for every EW (65,536) against 16 A values (edges and random), OV and C all four
-    ways: A, C, OV as ``alu.py`` computes them."""
+    ways: A, C, OV."""
     rng = np.random.default_rng(op)
 
     def make(k, q, d):
@@ -217,7 +386,7 @@ def test_every_word_loaded_stored_or_incremented(op, tmp_path, monkeypatch):
 
 
 def test_mul_every_a_against_sampled_operands(tmp_path, monkeypatch):
-    """MUL: every A against 16 EW (edges and random): E:A as ``alu.multiply``."""
+    """MUL: every A against 16 EW (edges and random): E:A, the signed product."""
     rng = np.random.default_rng(3)
 
     def make(k, q, d):
@@ -228,7 +397,7 @@ def test_mul_every_a_against_sampled_operands(tmp_path, monkeypatch):
 
 def test_div_every_divisor_against_sampled_dividends(tmp_path, monkeypatch):
     """DIV: every EW (0 included) against 24 dividends E:A (edges: 0, +-1, +-2^31 and near,
-    quotients just in and out of range, and random): E, A, OV as ``alu.divide``."""
+    quotients just in and out of range, and random): E, A, OV."""
     rng = np.random.default_rng(5)
     dividends = np.array([0, 1, -1, 0x7FFFFFFF, -0x80000000, -0x7FFFFFFF, 0x7FFF, 0x8000,
                           -0x8000, 0x7FFF8000, -0x80000000 + 0x8000, 0x10000, -0x10000,
@@ -253,8 +422,8 @@ MODES = {"page zero": {}, "P-relative +": {"relative": True}, "P-relative -": {"
 @pytest.mark.parametrize("op", [isa.OP_LDA, isa.OP_STA, isa.OP_IM, isa.OP_B])
 def test_every_address_mode(op, tmp_path, monkeypatch):
     """Each address mode (ISA.md 3: page zero, P-relative both ways, X2-based, one level of
-    indirection, post-indexing by X1, and their combinations) as ``alu.direct_base`` and
-    ``alu.post_index`` place the operand, over random X1 (0100..0EFF), X2 and pointers
+    indirection, post-indexing by X1, and their combinations: ``operand_address``), over
+    random X1 (0100..0EFF), X2 and pointers
     (8000..EFFF: no operand wraps into page zero or the code); B goes there."""
     rng = np.random.default_rng(op)
     words, fields = [], []
@@ -271,11 +440,9 @@ def test_every_address_mode(op, tmp_path, monkeypatch):
                     x1=rng.integers(0x100, 0xF00, n))
         w = words[k]
         x1, x2, pointer = out[:, REGS + 2], out[:, REGS + 3], out[:, PTR_WORD]
-        base = np.array([alu.direct_base(w, q, int(v)) for v in x2])
         if w & isa.MODE_I:
-            out[:, PTR] = base
-            base = pointer
-        ea = np.array([alu.post_index(int(b), w, int(v)) for b, v in zip(base, x1)])
+            out[:, PTR] = operand_address(w & ~(isa.MODE_I | isa.MODE_X), q, x1, x2, pointer)
+        ea = operand_address(w, q, x1, x2, pointer)
         out[:, PLANT], out[:, EA] = ea, ea
         out[:, PLANTED] = rng.integers(0, 0x10000, n)
         out[:, EW] = out[:, PLANTED] if d.reads else 0
@@ -287,7 +454,7 @@ def test_every_address_mode(op, tmp_path, monkeypatch):
 # ------------------------------------------------------------------ shifts (4.3)
 def test_every_shift_type_and_count(tmp_path, monkeypatch):
     """Each of the 8 shift types at every fixed count 0..31, over 512 E:A pairs (edges and
-    random): E, A, OV as ``alu.shift``, and the positions counted for the timing model."""
+    random): E, A, OV, and the positions counted for the timing model."""
     rng = np.random.default_rng(43)
     words = [isa.shift_word(kind.mnemonic, n) for kind in isa.SHIFTS for n in range(32)]
     pairs = np.concatenate([np.stack(np.meshgrid(EDGES, EDGES), -1).reshape(-1, 2),
@@ -299,7 +466,7 @@ def test_every_shift_type_and_count(tmp_path, monkeypatch):
 
 
 def test_indexed_shift_counts(tmp_path, monkeypatch):
-    """Counts indexed by X1, X2 or both (``alu.shift_count``: (n + X1·x + X2·b) mod 32) for
+    """Counts indexed by X1, X2 or both ((n + X1·x + X2·b) mod 32) for
     every type: X1 and X2 random over all 16 bits; the positions are counted as they run."""
     rng = np.random.default_rng(44)
     words = [isa.shift_word(kind.mnemonic, n, x=x, b=b) for kind in isa.SHIFTS
@@ -321,7 +488,7 @@ both sides."""
 def test_every_copy_code(tmp_path, monkeypatch):
     """All 32 COPY function codes, with and without the complement, over register pairs
     that put every register (Z and P included) on both sides, 64 register states each
-    (edges and random, C both ways): the destination, C and OV as ``alu.copy_combine``;
+    (edges and random, C both ways): the destination, C and OV;
     P reads as P_instr + 1 and a copy into P goes there."""
     rng = np.random.default_rng(42)
     words = [isa.copy_word(code, d, s, n) for code in range(32) for n in (0, 1)
@@ -338,7 +505,7 @@ def test_every_copy_code(tmp_path, monkeypatch):
 def test_every_branch_over_every_sign_case(tmp_path, monkeypatch):
     """Each of the 8 conditions (both directions) over every combination of OV, C, A zero /
     positive / negative, X1 before its increment at the sign and wrap edges, and E's sign:
-    taken or not, X1 incremented, as ``alu.branch_taken``; nothing else changes."""
+    taken or not, X1 incremented; nothing else changes."""
     rng = np.random.default_rng(41)
     a = np.array([0, 1, 0x7FFF, 0x8000, 0xFFFF])
     x1 = np.array([0, 1, 0x7FFE, 0x7FFF, 0x8000, 0xFFFE, 0xFFFF])
@@ -348,7 +515,8 @@ def test_every_branch_over_every_sign_case(tmp_path, monkeypatch):
 
     def make(k, q, d):
         return cases(len(grid), rng, ov=grid[:, 0], c=grid[:, 1], a=grid[:, 2], x1=grid[:, 3],
-                     e=grid[:, 4], ea=d.field, plant=STRAY, planted=0x5A5A)
+                     e=grid[:, 4], ea=branch_target(words[k], q), plant=STRAY,
+                     planted=0x5A5A)
     check(words, make, tmp_path, monkeypatch)
 
 
