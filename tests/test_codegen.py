@@ -317,8 +317,8 @@ def describe(engine: str, case, ours, expected, n) -> str:
     diff = ", ".join(f"{name} {o:X} (expected {e:X})" for name, o, e in zip(names, ours, expected)
                      if o != e)
     regs = " ".join(f"{name}={int(v):04X}" for name, v in zip(REGISTERS, case[REGS:REGS + 8]))
-    return (f"{engine}: {n} cases differ from the oracle; first: word {int(case[WORD]):04X} at {int(case[Q]):04X} "
-            f"({regs}, EW {int(case[PLANTED]):04X}): {diff}")
+    return (f"{engine}: {n} cases differ from the oracle; first: word {int(case[WORD]):04X} "
+            f"at {int(case[Q]):04X} ({regs}, EW {int(case[PLANTED]):04X}): {diff}")
 
 
 def cases(n: int, rng, **columns) -> np.ndarray:
