@@ -188,24 +188,27 @@ def test_any_flight_cache_entry_is_used_whole_or_flown_again(tmp_path_factory, g
 
 
 @pytest.fixture(scope="module")
-def good_translation(tmp_path_factory) -> tuple[str, bytes]:
-    """(name, bytes) of a whole translation-cache entry of ``test_caches.PROGRAM``."""
+def good_translation(tmp_path_factory) -> dict[str, tuple[str, bytes]]:
+    """The whole translation-cache entries of ``test_caches.PROGRAM``: its object code
+    (``blocks``) and the kernel library's IR linked into it (``kernels``), (name, bytes)."""
     directory = tmp_path_factory.mktemp("good") / "cache"
     translated_run(directory)
-    (entry,) = directory.iterdir()
-    return entry.name, entry.read_bytes()
+    return {entry.name.split("-")[0]: (entry.name, entry.read_bytes())
+            for entry in directory.iterdir()}
 
 
 @settings(FUZZ, max_examples=40)
-@given(data=st.data(), kind=ENTRY_KINDS)
+@given(data=st.data(), kind=ENTRY_KINDS, which=st.sampled_from(["blocks", "kernels"]))
 def test_any_translation_cache_entry_is_used_whole_or_compiled_again(tmp_path_factory,
                                                                       good_translation, data,
-                                                                      kind):
-    """Random or mutated object files, and whole ones (a correct SHA-256 over random bytes
-    too) planted where they must not be trusted: the run is the reference's and the entry is
-    whole after. (A whole entry of random code in the private cache would be run: that is
-    the trust model, README "Caches".)"""
-    name, good = good_translation
+                                                                      kind, which):
+    """Random or mutated object files or kernel libraries, and whole ones (a correct SHA-256
+    over random bytes too) planted where they must not be trusted: the run is the reference's
+    and both entries are whole after. The object code is planted beside a whole library; the
+    library alone (so that the object code is compiled again, reading it). (A whole entry of
+    random code in the private cache would be run: that is the trust model, README
+    "Caches".)"""
+    name, good = good_translation[which]
     body = data.draw(st.binary(min_size=1, max_size=300))
     hashed = hashlib.sha256(body).digest() + body
     if kind == "file":
@@ -213,9 +216,15 @@ def test_any_translation_cache_entry_is_used_whole_or_compiled_again(tmp_path_fa
     else:
         bad = data.draw(st.sampled_from([good, hashed]))
     directory, entry, victim = planted(tmp_path_factory, name, good, bad, kind)
+    if which == "blocks":
+        library, text = good_translation["kernels"]
+        (directory / library).write_bytes(text)
+        os.chmod(directory / library, 0o600)
     with hang_guard(), warnings.catch_warnings():
         warnings.simplefilter("ignore", CacheWarning)
         assert translated_run(directory) == reference_run()
-    assert victim.read_bytes() == bad and os.listdir(directory) == [name]
-    assert whole_entry(entry) and (entry.read_bytes() == good or entry.read_bytes() == bad)
+    names = sorted(name for name, _ in good_translation.values())
+    assert victim.read_bytes() == bad and sorted(os.listdir(directory)) == names
+    assert all(whole_entry(directory / name) for name in names)
+    assert entry.read_bytes() == good or entry.read_bytes() == bad
     shutil.rmtree(directory.parent)
