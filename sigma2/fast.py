@@ -25,7 +25,7 @@ from numba.extending import register_jitable
 
 from sigma2 import alu, isa, jit, predecode, semantics, state
 from sigma2 import job as layout
-from sigma2.job import (BUDGET, EXECUTED, FRAME, RANGING, START, STATUS_BUDGET, STATUS_DONE,
+from sigma2.job import (BUDGET, EXECUTED, FRAME, RANGING, STATUS_BUDGET, STATUS_DONE,
                         STATUS_ESCAPE, STATUS_SLICE, UNTIL)
 from sigma2.state import N_COUNTERS, Counter, Flag, MachineState
 
@@ -111,9 +111,8 @@ def _compiled_loop(profiling: bool):
         return; the counts per range are added up at each change of range (and frame end), not per
         instruction."""
         mem, regs, flags, cache, control = job.mem, job.regs, job.flags, job.cache, job.control
-        input_addresses, input_words = job.input_addresses, job.input_words
         slot_of, frame_counts, profile = job.slot_of, job.frame_counts, job.profile
-        start, until, budget = control[START], control[UNTIL], control[BUDGET]
+        until, budget = control[UNTIL], control[BUDGET]
         frame, executed, ranging = control[FRAME], control[EXECUTED], control[RANGING] != 0
         n = mem.shape[0]
         p, l, t = np.int64(regs[P]), np.int64(regs[L]), np.int64(regs[T])
@@ -128,12 +127,9 @@ def _compiled_loop(profiling: bool):
         left = np.int64(slice_size)                     # instructions this call may still run
         no_budget = budget < 0
         status = STATUS_DONE
-        while frame < input_words.shape[0]:
+        while frame < job.input_words.shape[0]:
             if executed < 0:
-                for j in range(input_addresses.shape[0]):
-                    mem[input_addresses[j]] = input_words[frame, j]
-                if start >= 0:
-                    p = np.int64(start)
+                p = np.int64(layout.begin_frame(job, frame, p))
                 executed = 0
             elif executed > 0 and p == until:           # resumed at the end address
                 executed = -1
@@ -213,8 +209,7 @@ def _compiled_loop(profiling: bool):
                              n_mul, n_div, n_shift)
                 n_cyc = n_mul = n_div = n_shift = 0
                 slot = -1
-            for j in range(job.record_addresses.shape[0]):
-                job.recorded[frame, j] = mem[job.record_addresses[j]]
+            layout.end_frame(job, frame)
             frame += 1
             executed = -1
         if status != STATUS_DONE:

@@ -5,10 +5,11 @@ Importing this module imports numba (about half a second), which is why ``sigma2
 only for a fast run (``machine.Machine.run``, ``frames.run_frames``: the engines behind
 ``tiers``), never at ``import sigma2``.
 
-- ``alu.py``'s kernels, ``semantics.execute`` and ``predecode.entry`` are plain Python; here
-  they are registered with numba (inlined where the engines call them), so that the
-  interpreter (``fast.py``), the block discovery (``blocks.py``), the translator's driver
-  (``translate.py``) and its kernel library (``kernels.py``) all compile the same functions.
+- ``alu.py``'s kernels, ``semantics.execute``, ``predecode.entry`` and a frame's start and
+  end (``job.begin_frame`` / ``end_frame``) are plain Python; here they are registered with
+  numba (inlined where the engines call them), so that the interpreter (``fast.py``), the
+  block discovery (``blocks.py``), the translator's driver (``translate.py``) and its kernel
+  library (``kernels.py``) all compile the same functions.
 - ``StampedLocator``: numba stamps a function's cache with its own file only, so an edited
   kernel (``alu.py``, ``semantics.py``, ``isa.py``) or callee (the interpreter, called from
   ``translate.py``) would run stale from it; a file registered here (``register``) has its
@@ -23,7 +24,7 @@ from pathlib import Path
 from numba.core import caching
 from numba.extending import register_jitable
 
-from sigma2 import alu, isa, predecode, semantics
+from sigma2 import alu, isa, job, predecode, semantics
 
 CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl   # numba < 0.60: private
 
@@ -73,5 +74,9 @@ all."""
 KERNELS = (isa.signed, isa.sext9, alu.direct_base, alu.post_index, alu.add16, alu.compare,
            alu.multiply, alu.divide, alu.branch_taken, alu.copy_combine, alu.shift_count,
            alu.shift, predecode.entry)
-for _kernel in KERNELS + (semantics.read_register, semantics.write_register, semantics.execute):
+FRAME_STEPS = (job.begin_frame, job.end_frame)
+"""A frame's start and end, compiled into both loops (whose caches ``fast.py`` and
+``translate.py`` stamp with ``job.py``)."""
+for _kernel in KERNELS + FRAME_STEPS + (semantics.read_register, semantics.write_register,
+                                        semantics.execute):
     register_jitable(forceinline=True)(_kernel)

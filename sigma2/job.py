@@ -61,6 +61,22 @@ class Job(NamedTuple):
         return int(self.control[EXECUTED])
 
 
+def begin_frame(job: Job, frame: int, p: int) -> int:
+    """Frame ``frame`` begins: its input words are written; the P it starts at (``START``, or
+    ``p`` if it has none). Compiled inline into both engines' loops (``jit.py``), so that what
+    a frame is is written once (``frames.py`` says it)."""
+    for j in range(job.input_addresses.shape[0]):
+        job.mem[job.input_addresses[j]] = job.input_words[frame, j]
+    start = job.control[START]
+    return start if start >= 0 else p
+
+
+def end_frame(job: Job, frame: int) -> None:
+    """Frame ``frame`` has reached its end address: its record addresses are read."""
+    for j in range(job.record_addresses.shape[0]):
+        job.recorded[frame, j] = job.mem[job.record_addresses[j]]
+
+
 NO_PROFILE = np.zeros((1, N_COUNTERS), dtype=np.int64)
 NO_ADDRESSES = np.zeros(0, dtype=np.int64)
 NO_WORDS = np.zeros((1, 0), dtype=np.uint16)

@@ -295,11 +295,10 @@ jit.StampedLocator.register(__file__, fast, codegen, layout, state,   # compiled
 @njit(cache=True)
 def _fly(job, tables, slice_size):
     """``fast.py``'s loop (a ``job.Job`` for ``slice_size`` instructions at most; its status)
-    through the compiled blocks (``tables``): runs of blocks from P while they fit, everything
-    else in the interpreter: a frame's start and end (its inputs written, P := START; its
-    record read, the next frame begun: a call of no instructions, so the frame loop is the
-    interpreter's alone), and one instruction at a time where no block starts, or at a block
-    they refuse (stale, or past the limit)."""
+    through the compiled blocks (``tables``): runs of blocks from P while they fit; a frame's
+    start and end as the interpreter does them (``job.begin_frame`` / ``end_frame``); and one
+    instruction at a time in the interpreter where no block starts, or at a block they refuse
+    (stale, or past the limit)."""
     mem, regs, flags, control = job.mem, job.regs, job.flags, job.control
     inputs, block_at, region_of, valid = (job.input_addresses, tables.block_at,
                                           tables.region_of, tables.valid)
@@ -312,12 +311,14 @@ def _fly(job, tables, slice_size):
     _recheck_all(mem, tables)
     while control[FRAME] < job.input_words.shape[0]:
         frame, executed = control[FRAME], control[EXECUTED]
-        if executed < 0 or (executed > 0 and regs[isa.P] == until):
-            status = _INTERPRET(job, 0)         # a frame's end and the next one's start
+        if executed < 0:
+            regs[isa.P] = layout.begin_frame(job, frame, regs[isa.P])
             _stale(inputs, tables)
-            if status != STATUS_SLICE:
-                break
-            status = STATUS_DONE
+            control[EXECUTED] = 0
+            continue
+        if executed > 0 and regs[isa.P] == until:
+            layout.end_frame(job, frame)
+            control[FRAME], control[EXECUTED] = frame + 1, -1
             continue
         if left <= 0:
             status = STATUS_SLICE
