@@ -309,16 +309,15 @@ def _fly(job, tables, slice_size):
     left = np.int64(slice_size)
     status = STATUS_DONE
     _recheck_all(mem, tables)
-    while control[FRAME] < job.input_words.shape[0]:
-        frame, executed = control[FRAME], control[EXECUTED]
+    frame, executed = control[FRAME], control[EXECUTED]
+    while frame < job.input_words.shape[0]:
         if executed < 0:
             regs[isa.P] = layout.begin_frame(job, frame, regs[isa.P])
             _stale(inputs, tables)
-            control[EXECUTED] = 0
-            continue
-        if executed > 0 and regs[isa.P] == until:
+            executed = 0
+        elif executed > 0 and regs[isa.P] == until:
             layout.end_frame(job, frame)
-            control[FRAME], control[EXECUTED] = frame + 1, -1
+            frame, executed = frame + 1, -1
             continue
         if left <= 0:
             status = STATUS_SLICE
@@ -340,20 +339,23 @@ def _fly(job, tables, slice_size):
             flags[0], flags[1] = state[7], state[8]
             moved = state[ST_EXECUTED] - executed
             left -= moved
-            control[EXECUTED] = state[ST_EXECUTED]
+            executed = state[ST_EXECUTED]
             if outcome != codegen.NO_BLOCK or moved:
                 continue
         # one instruction in the interpreter (which also ends the frame if P reaches until)
         op = mem[regs[isa.P]] >> 12
+        control[FRAME], control[EXECUTED] = frame, executed
         status = _INTERPRET(job, 1)
         if op == isa.OP_STA or op == isa.OP_IM:
             _recheck_all(mem, tables)
         if control[FRAME] != frame:
             _stale(inputs, tables)
+        frame, executed = control[FRAME], control[EXECUTED]
         left -= 1
         if status != STATUS_SLICE:
             break
         status = STATUS_DONE
+    control[FRAME], control[EXECUTED] = frame, executed
     for k in range(N_COUNTERS):
         job.counts[k] += total[k]
     return status
