@@ -49,8 +49,9 @@ def compile_seconds() -> tuple[float, float]:
     frames translated from its first instruction (numba compiles the translator's driver,
     LLVM the KSS code)."""
     with tempfile.TemporaryDirectory() as cache:
+        path = [os.path.dirname(os.path.abspath(__file__)), os.environ.get("PYTHONPATH", "")]
         env = dict(os.environ, NUMBA_CACHE_DIR=cache, SIGMA2_TRANSLATE_DIR=cache,
-                   PYTHONPATH=os.path.dirname(os.path.abspath(__file__)))
+                   PYTHONPATH=os.pathsep.join(filter(None, path)))
         out = subprocess.run([sys.executable, "-c", COMPILE_SNIPPET], env=env, check=True,
                              capture_output=True, text=True).stdout
     interpreter, translation = out.split()[-2:]
