@@ -184,9 +184,9 @@ def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
     """The Fig. 1-style figure of a ``kss747.harness.Flight``: per rotational axis the
     aircraft's attitude, rate and acceleration beside the simulator's (command, Euler rate after
     washout, body-axis acceleration sum as the program computes it); the specific force per
-    axis (aircraft pilot station vs simulator cab, ``Flight.cab_specific_force``); the six
-    commands; the six leg lengths with the stroke limits. To ``path`` by ``write`` if given
-    (``_writer``)."""
+    axis (the aircraft at the program's pilot station, ``fx_station``.., vs the simulator cab,
+    ``Flight.cab_specific_force``); the six commands; the six leg lengths with the stroke
+    limits. To ``path`` by ``write`` if given (``_writer``)."""
     write = _writer(path, write)
     plt = _pyplot()
     t, a, si = flight.t, flight.history.aircraft, flight.si
@@ -206,9 +206,9 @@ def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
     cab = flight.cab_specific_force
     for col, axis in enumerate("xyz"):
         ax = axes[3, col]
-        key = f"f{axis}_pilot"
+        key = f"f{axis}_station"
         if key in a:
-            ax.plot(t, a[key], label="aircraft, pilot station")
+            ax.plot(t, a[key], label="aircraft, program's pilot station")
         ax.plot(t, cab[:, col], label="simulator cab (MXMDD.., tilt)")
         ax.set_title(f"specific force {axis} (body axes)")
         ax.set_ylabel("m/s^2")
@@ -310,3 +310,36 @@ def plot_bode(path: str | Path, omega: np.ndarray, curves: dict[str, np.ndarray]
         ax.grid(True, which="both", alpha=0.3)
     ax_g.legend(fontsize=8)
     _save(fig, path, write, title, title_size=10)
+
+
+# ------------------------------------------------------------------ Fig. 1, both VRRD scales
+
+FIG1_PANELS = (("bank", "phi", "MROLLC", "deg"), ("roll rate", "p", "MROLLMD", "deg/s"),
+               ("roll acceleration", "pdot", "SROLLDD", "deg/s^2"))
+"""Fig. 1's three panels: title, aircraft channel, simulator word, unit."""
+
+
+def plot_fig1_scales(path: str | Path, flights: dict, agreement: dict, *,
+                     write: Write | None = None) -> None:
+    """Fig. 1's three panels (aircraft vs simulator) in one row per VRRD scale of ``flights``
+    (scale -> ``Flight``), each row's roll-acceleration agreement (``kss747.fig1``) noted. To
+    ``path`` by ``write`` if given (``_writer``)."""
+    write = _writer(path, write)
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(flights), 3, figsize=(15, 4 * len(flights)), sharex=True,
+                             squeeze=False)
+    deg = 180 / np.pi
+    for row, (scale, f) in enumerate(flights.items()):
+        for ax, (what, craft, sim, unit) in zip(axes[row], FIG1_PANELS):
+            ax.plot(f.t, f.history.aircraft[craft] * deg, label=f"aircraft {craft}")
+            ax.plot(f.t, f.si[sim] * deg, label=f"simulator {sim}")
+            ax.set_title(f"{what}, VRRD at {scale:g} rad/s^2")
+            ax.set_ylabel(unit)
+            ax.legend(loc="best", fontsize=8)
+        a = agreement[scale]
+        axes[row, 2].text(0.02, 0.05, f"slope {a['slope']:.2f}, r = {a['correlation']:.3f}",
+                          transform=axes[row, 2].transAxes)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    _save(fig, path, write, "Fig. 1 (aileron-step): aircraft vs simulator under both VRRD "
+          "scales")
