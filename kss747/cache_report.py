@@ -142,15 +142,17 @@ def format_text(kind: Kind, r: dict) -> str:
     """The text of ``report(kind, ...)``."""
     placed = f"${kind.variable}" if r["set_by"] else f"default; ${kind.variable} unset"
     lines = [f"{kind.name}: {r['directory']} ({placed})"]
+    limit = (f"at most {format_size(r['limit_bytes'])} ("
+             + (f"${kind.limit_variable}" if r["limit_set_by"]
+                else f"default; ${kind.limit_variable} unset")
+             + "); the least recently used go first")
     if not r["exists"]:
-        lines.append("  not made yet: no entries")
-    elif r["refused"]:
+        lines.append(f"  not made yet: no entries; {limit}")
+        return "\n".join(lines)
+    if r["refused"]:
         lines.append(f"  NOT USED: {r['refused']} (a cache must be private to its user)")
-    limit = (f"${kind.limit_variable}" if r["limit_set_by"]
-             else f"default; ${kind.limit_variable} unset")
-    lines.append(f"  {_plural(r['entries'], 'entry', 'entries')}, "
-                 f"{format_size(r['bytes'])} of at most {format_size(r['limit_bytes'])} "
-                 f"({limit}); the least recently used go first")
+    lines.append(f"  {_plural(r['entries'], 'entry', 'entries')}, {format_size(r['bytes'])} "
+                 f"of {limit}")
     if r["leftovers"]:
         lines.append(f"  {_plural(r['leftovers'], 'leftover')} of interrupted writes "
                      "(removed at the next eviction or --clear)")

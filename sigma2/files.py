@@ -68,7 +68,7 @@ def _read_open(fd: int, path: str, limit: int, refusal: str,
     also one of this user's that no one else can write, ``distrust``) of at most ``limit``
     bytes, read in chunks and never more than one byte past the limit; else a ``SourceError``
     naming ``path``: ``REFUSAL: reason``. With ``touch``, once read its modification time is
-    set to now through ``fd`` (a cache hit: ``sigma2.cache_entries``)."""
+    set to now through ``fd`` where it can be (a cache hit: ``sigma2.cache_entries``)."""
     try:
         st = os.fstat(fd)
         reason = (f"it is {_kind(st.st_mode)}, not a regular file"
@@ -85,7 +85,8 @@ def _read_open(fd: int, path: str, limit: int, refusal: str,
             chunks.append(chunk)
             size += len(chunk)
         if touch and size <= limit:
-            os.utime(fd)
+            with contextlib.suppress(OSError):      # (a read-only cache still serves hits)
+                os.utime(fd)
     except OSError as e:
         raise SourceError(path, 0, 0, f"{refusal}: {e.strerror or e}") from None
     finally:

@@ -199,6 +199,18 @@ def test_a_hit_records_the_use_without_rewriting_the_entry(tmp_path):
     assert path.read_bytes() == b"x" * 10
 
 
+def test_a_hit_on_a_cache_whose_times_cannot_be_set_is_still_served(tmp_path, monkeypatch):
+    """A read-only file system (EROFS): the entry is read; only its use goes unrecorded."""
+    (path,) = sized(tmp_path, [10])
+    before = os.stat(path).st_mtime
+
+    def read_only(*args, **kwargs):
+        raise OSError(30, "Read-only file system")
+    monkeypatch.setattr(files.os, "utime", read_only)
+    assert files.read_cache_entry(str(tmp_path), path.name, 100, touch=True) == b"x" * 10
+    assert os.stat(path).st_mtime == before
+
+
 # ------------------------------------------------------------------ the flight cache
 def members(path: Path) -> list[zipfile.ZipInfo]:
     with zipfile.ZipFile(path) as z:
@@ -335,10 +347,11 @@ def test_kss747_cache_shows_both_caches_without_making_them(caches):
     flights, translations = caches
     code, out, err = run()
     assert code == 0, err
-    assert f"flight cache: {flights} ($KSS747_CACHE)\n  not made yet: no entries\n" in out
-    assert f"translation cache: {translations} ($SIGMA2_TRANSLATE_DIR)" in out
-    assert "0 entries, 0 B of at most 500 MB (default; $KSS747_CACHE_LIMIT unset)" in out
-    assert "of at most 100 MB (default; $SIGMA2_TRANSLATE_LIMIT unset)" in out
+    assert out == (f"flight cache: {flights} ($KSS747_CACHE)\n  not made yet: no entries; at "
+                   "most 500 MB (default; $KSS747_CACHE_LIMIT unset); the least recently used "
+                   f"go first\ntranslation cache: {translations} ($SIGMA2_TRANSLATE_DIR)\n  not "
+                   "made yet: no entries; at most 100 MB (default; $SIGMA2_TRANSLATE_LIMIT "
+                   "unset); the least recently used go first\n")
     assert not flights.exists() and not translations.exists()
 
 
