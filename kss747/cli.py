@@ -47,6 +47,30 @@ def fails_cleanly(command):
     return wrapper
 
 
+def shows_aircraft_progress(command):
+    """While the command runs, a flown scenario that JSBSim flies afresh and at length
+    (``kss747.aircraft.flown.SHOW_PROGRESS_FRAMES``) shows a bar "aircraft" on stderr."""
+    @functools.wraps(command)
+    def wrapper(*args, **kwargs):
+        from kss747.aircraft.flown import reporting
+        bars: dict = {}
+
+        def report(done: int, total: int) -> None:
+            if "bar" not in bars:
+                bars["bar"] = click.progressbar(length=total, label="aircraft",
+                                                file=sys.stderr, show_pos=True)
+                bars["done"] = 0
+            bars["bar"].update(done - bars["done"])
+            bars["done"] = done
+            if done >= total:
+                bars.pop("bar").render_finish()
+
+        with reporting(report):
+            return command(*args, **kwargs)
+    return wrapper
+
+
+
 def outputs(paths: dict[str, str | None], inputs=()) -> OutputSet:
     """Before anything runs, the command's ``OutputSet`` (``kss747.outputs``): every output
     path can be written, is none of ``inputs`` and no file of the program
@@ -92,6 +116,7 @@ def _written(*paths: str | None, what: str = "saved") -> None:
               help="List the scenarios and exit (takes no other option).")
 @click.pass_context
 @fails_cleanly
+@shows_aircraft_progress
 def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
             out: str | None, csv_path: str | None, plot: str | None, reference: bool,
             saturate: bool, list_only: bool) -> None:
@@ -248,6 +273,7 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
               help="Write the per-source-line profile (the listings of MAINMN1, MAINMN2, LOOKY "
                    "and EXEC with executions and us per frame per line) to FILE.")
 @fails_cleanly
+@shows_aircraft_progress
 def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str | None) -> None:
     """Modelled CPU time of every frame per program beside the report's Tables 3 and 4."""
     import json
@@ -286,6 +312,7 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
 @fails_cleanly
+@shows_aircraft_progress
 def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | None,
                 departures: bool) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
@@ -372,6 +399,40 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
     click.echo(f"{len(plan.runs)} runs ({result.failed} failed), {result.flown_s / 3600:.4f} "
                f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} workers: "
                f"{result.flight_hours_per_wall_hour:.1f} flight-hours per wall-hour", err=True)
+
+
+@main.command("omct")
+@click.option("--test", "tests", type=Count(1, 10), multiple=True, metavar="N",
+              help="Run test N only (1-10; repeat for several) [default: all ten].")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
+@click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
+              help="Write a Bode plot per test to DIR/omct-test-N.png.")
+@click.option("--scale", type=Real(0.01, 2.0), default=1.0, show_default=True,
+              help="Multiply every input amplitude by this (quantisation shows at small "
+                   "amplitudes).")
+@fails_cleanly
+def omct_cmd(tests: tuple[int, ...], as_json: bool, plot_dir: str | None, scale: float) -> None:
+    """The Objective Motion Cueing Test (ICAO 9625): ten frequency responses from the aircraft
+    at the pilot reference point to the cab, emulated, as-programmed and as-written."""
+    import json
+    from pathlib import Path
+
+    from kss747 import omct, omct_report
+
+    numbers = omct.check_tests(tests or omct.TESTS)
+    paths = {}
+    if plot_dir:
+        if not Path(plot_dir).is_dir():
+            raise click.ClickException(f"{plot_dir}: no such directory (for --plot)")
+        paths = omct_report.plot_paths(plot_dir, numbers)
+    with outputs({f"--plot (test {n})": path for n, path in paths.items()}) as files:
+        result = omct.run(numbers, scale)
+        omct_report.plot(result, paths, write=files.write)
+        say = _report(files)
+        say(json.dumps(omct_report.as_json(result), indent=1) if as_json
+            else omct_report.text(result))
+        files.commit()
+    _written(*paths.values(), what="plot written to")
 
 
 @main.command("cache")

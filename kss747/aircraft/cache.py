@@ -44,7 +44,7 @@ from kss747.scenarios import History, check_history
 from sigma2 import cache_entries, files
 from sigma2.errors import CacheWarning, SettingError, SourceError, UntrustedCache
 
-CODE_VERSION = 2
+CODE_VERSION = 4
 """Bump when the pilot scripts, the sampling rule or the derived inputs change."""
 ENTRY_FORMAT = 2
 """How an entry is written (the module docstring); part of the key, so that an entry of
