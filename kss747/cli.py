@@ -97,6 +97,23 @@ def _written(*paths: str | None, what: str = "saved") -> None:
             click.echo(f"{what} {path}", err=True)
 
 
+PARAM = click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
+                     help="Set a parameter of the scenario (repeat for several; kss747 fly "
+                          "--list shows each scenario's, with its default and values).")
+"""The scenario parameters of ``fly``, ``timing`` and ``compare`` (``_configured``)."""
+
+
+def _configured(ctx: click.Context, scenario, params: tuple[str, ...]):
+    """``scenario`` (a ``Scenario``) with the ``--param`` values ``params``; a parameter it
+    does not have, one given twice or a bad value is a usage error (exit status 2)."""
+    from kss747 import scenario_params
+    from kss747.errors import ParameterError
+    try:
+        return scenario_params.configure(scenario, scenario_params.from_text(scenario, params))
+    except ParameterError as exc:
+        raise click.BadParameter(str(exc), ctx=ctx, param_hint="'--param'") from None
+
+
 @main.command("fly")
 @click.option("--scenario", "scenario_name", default=None, metavar="NAME|FILE",
               help="A named scenario (see --list) or a CSV/NPZ file of SI columns "
@@ -112,17 +129,19 @@ def _written(*paths: str | None, what: str = "saved") -> None:
 @click.option("--saturate", is_flag=True,
               help="Clip inputs outside their word's range and report the frames "
                    "(default: refuse the run).")
+@PARAM
 @click.option("--list", "list_only", is_flag=True,
-              help="List the scenarios and exit (takes no other option).")
+              help="List the scenarios and their parameters and exit (takes no other "
+                   "option).")
 @click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
 def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
             out: str | None, csv_path: str | None, plot: str | None, reference: bool,
-            saturate: bool, list_only: bool) -> None:
+            saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
     """Fly the main job: MAINMN1 then MAINMN2 (1975) every 50 ms frame on the emulated
     Sigma 2, fed by a scenario, the six commands turned into leg lengths."""
-    from kss747 import catalog, harness, plots
+    from kss747 import catalog, harness, plots, scenario_params
     from kss747.scenarios import check_seconds
 
     scenario = catalog.get(catalog.DEFAULT if scenario_name is None else scenario_name)
@@ -130,7 +149,10 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
         _alone(ctx, "list_only")
         for name, sc in catalog.scenarios().items():
             click.echo(f"{name:18s} {sc.kind:9s} {sc.description}")
+            for line in scenario_params.listing(sc):
+                click.echo(f"{'':28s} {line}")
         return
+    scenario = _configured(ctx, scenario, params)
     if seconds is not None:
         check_seconds(seconds)
     seconds = seconds if seconds is not None else scenario.seconds or DEFAULT_SECONDS
@@ -184,6 +206,7 @@ def format_summary(flight) -> str:
 
     import numpy as np
 
+    from kss747 import scenario_params
     from kss747 import variables as V
     from kss747.platform import default_geometry
     from sigma2.timing import DEFAULT_TIMING
@@ -192,6 +215,9 @@ def format_summary(flight) -> str:
     source = flight.meta.get("model") or ("scenario file" if "file" in flight.meta
                                           else "kinematic motion, kss747.scenarios")
     lines = [f"kss747 fly: scenario {flight.scenario} ({source})"]
+    params = scenario_params.recorded(flight.meta)
+    if params:
+        lines.append(f"parameters      : {scenario_params.assigned(params)}")
     if "trim" in flight.meta:
         lines.append(f"trim            : {flight.meta['trim']}")
     lines.append(f"frames          : {flight.frames} x 50 ms = {flight.frames * FRAME_S:g} s, "
@@ -272,9 +298,12 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
 @click.option("--listing", "listing_path", type=click.Path(dir_okay=False),
               help="Write the per-source-line profile (the listings of MAINMN1, MAINMN2, LOOKY "
                    "and EXEC with executions and us per frame per line) to FILE.")
+@PARAM
+@click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
-def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str | None) -> None:
+def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+               listing_path: str | None, params: tuple[str, ...]) -> None:
     """Modelled CPU time of every frame per program beside the report's Tables 3 and 4."""
     import json
 
@@ -284,8 +313,9 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
     from sigma2.timing import DEFAULT_TIMING
 
     check_seconds(seconds)
+    configured = _configured(ctx, catalog.get(scenario), params)
     with outputs({"--listing": listing_path}, catalog.scenario_files([scenario])) as files:
-        flight = harness.fly(scenario, seconds, profile=True)
+        flight = harness.fly(configured, seconds, profile=True)
         report = tr.from_flight(flight, DEFAULT_TIMING)
         if listing_path:
             image = harness.build_image()
@@ -311,10 +341,12 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
 @click.option("--departures", is_flag=True,
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
+@PARAM
+@click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
-def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | None,
-                departures: bool) -> None:
+def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+                plot_dir: str | None, departures: bool, params: tuple[str, ...]) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
     Exit status 1 when a difference exceeds its bound."""
     import json
@@ -324,13 +356,17 @@ def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | No
     from kss747.scenarios import check_seconds
 
     check_seconds(seconds)
+    if scenario == "all" and params:
+        raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
+                                 "kss747 fly --list shows each one's)", ctx=ctx,
+                                 param_hint="'--param'")
     names = catalog.names() if scenario == "all" else [scenario]
-    scenarios = [catalog.get(n) for n in names]
+    scenarios = [_configured(ctx, catalog.get(n), params) for n in names]
     if departures:
         if as_json or plot_dir:
             raise click.UsageError("--departures prints a Markdown table; it takes neither "
                                    "--json nor --plot")
-        click.echo(compare.departures_markdown(compare.departures(names, seconds)))
+        click.echo(compare.departures_markdown(compare.departures(scenarios, seconds)))
         return
     paths = {}
     if plot_dir:

@@ -26,12 +26,12 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Mapping
 
 import numpy as np
 
-from kss747 import checks
+from kss747 import checks, scenario_params
 from kss747 import reference as ref
 from kss747.scenarios import Scenario, check_seconds
 
@@ -268,6 +268,7 @@ class ScenarioComparison:
     programmed: ref.Run                   # fraction units
     written: dict[str, np.ndarray]        # SI
     perceived: object = None              # kss747.perception.Assessment of the flight, or None
+    params: Mapping[str, object] = field(default_factory=dict)   # the scenario's, if any
 
     @property
     def ok(self) -> bool:
@@ -369,8 +370,9 @@ def compare_scenario(scenario, seconds: float) -> ScenarioComparison:
     except Sigma2Error as exc:
         raise CompareError(str(exc)) from None
     from kss747 import cues, perception
-    c = compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
-                      emulator=emulator_words(flight.words))
+    c = replace(compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
+                              emulator=emulator_words(flight.words)),
+                params=scenario_params.recorded(flight.meta))
     try:                                 # the perceived motion, where the history has cues
         return replace(c, perceived=perception.assess(flight))
     except cues.CueError:
@@ -390,7 +392,8 @@ def compare_all(names, seconds: float = DEFAULT_SECONDS) -> dict[str, ScenarioCo
 
 def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
     """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...},
-    "perceived_motion": {...} or None}}}`` (``perception.Assessment.as_json``)."""
+    "perceived_motion": {...} or None}}, "params": {NAME: {PARAMETER: value}}}``
+    (``perception.Assessment.as_json``; ``params``: each scenario's, {} if it has none)."""
     scenarios = {}
     for name, c in results.items():
         groups = {"outputs": {}, "states": {}}
@@ -398,7 +401,8 @@ def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
             groups["outputs" if r.role == "output" else "states"][n] = r.as_json()
         groups["perceived_motion"] = c.perceived.as_json() if c.perceived else None
         scenarios[name] = groups
-    return {"ok": all(c.ok for c in results.values()), "scenarios": scenarios}
+    return {"ok": all(c.ok for c in results.values()), "scenarios": scenarios,
+            "params": {name: dict(c.params) for name, c in results.items()}}
 
 
 def _g(x: float | None) -> str:
@@ -409,7 +413,7 @@ def table(c: ScenarioComparison) -> str:
     """One scenario as text: a line per variable, outputs first."""
     head = (f"{'symbol':<9} {'role':<6} {'max LSB':>8} {'rms LSB':>8} {'bound':>8} "
             f"{'max SI':>10} {'unit':<8} {'prog-writ SI':>12}  within")
-    lines = [f"scenario {c.name}: {len(c.t)} frames, "
+    lines = [f"scenario {scenario_params.titled(c.name, c.params)}: {len(c.t)} frames, "
              f"{'all within their bounds' if c.ok else 'NOT all within their bounds'}", head]
     rows = sorted(c.rows.values(), key=lambda r: r.role != "output")
     for r in rows:
@@ -443,7 +447,9 @@ def plot(c: ScenarioComparison, path, count: int = 3, symbols=None, *, write=Non
         panels.append(plots.ComparePanel(
             r.symbol, r.unit, c.si(r.symbol, "emulator"), c.si(r.symbol, "programmed"),
             c.written.get(r.symbol), c.emulator[r.symbol] - model, r.bound_lsb))
-    plots.plot_compare(path, c.t, panels, f"kss747 compare: scenario {c.name}", write=write)
+    plots.plot_compare(path, c.t, panels,
+                       f"kss747 compare: scenario {scenario_params.titled(c.name, c.params)}",
+                       write=write)
 
 
 # ------------------------------------------------------------------ deviations
@@ -501,10 +507,11 @@ RESIDUALS = (
 COMMANDS = ref.OUTPUTS[:6]
 
 
-def departures(names, seconds: float = DEFAULT_SECONDS) -> dict[str, dict[str, tuple]]:
+def departures(scenarios, seconds: float = DEFAULT_SECONDS) -> dict[str, dict[str, tuple]]:
     """Per departure (DEPARTURES, then RESIDUALS), per command: (max |effect| in SI over the
-    named scenarios, the scenario where it is largest). A departure's effect is the as-written
-    model with that one program choice minus the as-written model."""
+    ``scenarios`` (each a ``Scenario`` or a catalog name), the scenario where it is largest).
+    A departure's effect is the as-written model with that one program choice minus the
+    as-written model."""
     import dataclasses
 
     from kss747 import catalog, harness, washout
@@ -521,8 +528,10 @@ def departures(names, seconds: float = DEFAULT_SECONDS) -> dict[str, dict[str, t
             if e > out[key][c][0]:
                 out[key][c] = (e, name)
 
-    for name in names:
-        words = scenario_words(catalog.get(name), seconds)
+    for scenario in scenarios:
+        scenario = scenario if isinstance(scenario, Scenario) else catalog.get(scenario)
+        name = scenario.name
+        words = scenario_words(scenario, seconds)
         si, flags = written_inputs(words)
         report = washout.run(si, flags)
         for key, _, fields in DEPARTURES:

@@ -22,6 +22,11 @@ class Kss747ArgumentTypeError(Kss747Error, sigma2_errors.ArgumentTypeError):
     ``sigma2.errors.ArgumentTypeError``)."""
 
 
+class ParameterError(Kss747ArgumentError):
+    """A scenario parameter that the scenario does not have, is given twice, or has a value it
+    does not take (``kss747.scenario_params``; ``kss747 fly --param``: a usage error)."""
+
+
 class ImageBuildError(Kss747Error):
     """The KSS image could not be assembled or linked: ``errors`` holds every located message
     (``file:line:column: message``) the assembler or linker reported."""

@@ -13,6 +13,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from kss747 import scenario_params
 from kss747 import variables as V
 from kss747.errors import OutputError, PlotError
 from kss747.outputs import check_output, write_file
@@ -231,7 +232,8 @@ def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
     for ax in axes[4]:
         ax.legend(loc="best", fontsize=8)
         ax.set_xlabel("t (s)")
-    _save(fig, path, write, f"kss747 fly: {flight.scenario} - aircraft and simulator, "
+    scenario = scenario_params.titled(flight.scenario, scenario_params.recorded(flight.meta))
+    _save(fig, path, write, f"kss747 fly: {scenario} - aircraft and simulator, "
           "MAINMN1/MAINMN2 (1975) on the emulated Sigma 2", rect=(0, 0, 1, 0.98))
 
 

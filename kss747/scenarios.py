@@ -82,13 +82,18 @@ class History:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A named input history generator: ``history(seconds)`` -> ``History`` at 20 Hz."""
+    """A named input history generator: ``history(seconds)`` -> ``History`` at 20 Hz. One
+    with ``parameters`` (``kss747.scenario_params.Parameter``) holds their ``values`` (name,
+    value pairs) and is made with others by ``configure(**values)``."""
 
     name: str
     description: str
     history: Callable[[float], History]
     kind: str = "kinematic"                         # "kinematic" | "flown" | "file"
     seconds: float | None = None                    # a file's whole length (its default run)
+    parameters: tuple = ()
+    values: tuple[tuple[str, object], ...] = ()
+    configure: Callable[..., Scenario] | None = None
 
 
 def frame_times(seconds: float) -> np.ndarray:

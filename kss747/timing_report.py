@@ -21,14 +21,14 @@ from __future__ import annotations
 import json
 import math
 import textwrap
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, field, fields, replace
 from importlib import resources
 from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 
-from kss747 import checks
+from kss747 import checks, scenario_params
 from kss747.errors import TimingReportError
 from kss747.frame import FRAME_S
 from kss747.harness import Flight
@@ -245,6 +245,7 @@ class TimingReport:
     classes: list[ClassRow]
     mnemonics: list[ClassRow]
     sensitivity: dict
+    params: Mapping[str, object] = field(default_factory=dict)   # the scenario's, if any
 
     @property
     def frames(self) -> int:
@@ -331,8 +332,9 @@ def from_flight(flight, model: TimingModel, quantisation: str = "floor") -> Timi
                                 "profile=True")
     paths = frame_paths(flight.discretes["freeze"], flight.words["STOPFLAG"] != 0,
                         flight.discretes["return_to_ground"], flight.discretes["on_ground"])
-    return account(flight.scenario, flight.counts, flight.range_names, paths, flight.profile,
-                   flight.memory, model, quantisation)
+    report = account(flight.scenario, flight.counts, flight.range_names, paths,
+                     flight.profile, flight.memory, model, quantisation)
+    return replace(report, params=scenario_params.recorded(flight.meta))
 
 
 # ---------------------------------------------------------------- text
@@ -446,8 +448,9 @@ def _sensitivity_lines(report: TimingReport) -> list[str]:
 
 def format_text(report: TimingReport) -> str:
     """Both tables and the breakdowns, as ``kss747 timing`` prints them."""
-    head = [f"kss747 timing: scenario {report.scenario}, {report.frames} frames of "
-            f"{FRAME_MS:g} ms; {report.model.describe()}"]
+    scenario = scenario_params.titled(report.scenario, report.params)
+    head = [f"kss747 timing: scenario {scenario}, {report.frames} frames of {FRAME_MS:g} ms; "
+            f"{report.model.describe()}"]
     blocks = (head, _table3_lines(report), _table4_lines(report), _breakdown_lines(report),
               _sensitivity_lines(report))
     return "\n\n".join("\n".join(block) for block in blocks) + "\n"
@@ -464,7 +467,8 @@ def to_json(report: TimingReport, extra: Mapping[str, object] | None = None) -> 
                 for i, name in enumerate(report.programs)}
     t3 = report.tables.table3
     return {
-        "scenario": report.scenario, "frames": report.frames, "frame_ms": FRAME_MS,
+        "scenario": report.scenario, "params": dict(report.params), "frames": report.frames,
+        "frame_ms": FRAME_MS,
         **(extra or {}),
         "model": {**{name: getattr(report.model, name) for name in SENSITIVITY_PARAMETERS},
                   "describe": report.model.describe()},

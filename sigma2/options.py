@@ -18,16 +18,11 @@ import re
 import click
 
 from sigma2 import text
+from sigma2.text import shown
 
 _ADDRESS = re.compile(r"[Xx]'([0-9A-Fa-f]+)'|0[xX]([0-9A-Fa-f]+)|([0-9A-Fa-f]+)")
 """A CLI address: hex ``0410``, ``X'0410'`` or ``0x410``, ASCII digits only (``int(.., 16)``
 would also take ``'٤١٠'``, ``'4_10'`` and, after ``upper()``, the ligature ``'ﬀ'``)."""
-
-
-def shown(value: str) -> str:
-    """An option value as a message quotes it (a long one cut short)."""
-    value = text.printable(value)
-    return repr(value) if len(value) <= 24 else f"{value[:20]!r}... ({len(value)} characters)"
 
 
 def parse_address(ctx, param, value):

@@ -66,3 +66,9 @@ def printable(text: str) -> str:
     """``text`` with every character UTF-8 cannot encode (a lone surrogate) escaped, as
     ``\\udcff``; any other text is returned as it is."""
     return text.encode("utf-8", "backslashreplace").decode("utf-8")
+
+
+def shown(value: str) -> str:
+    """A value typed by a user as a message quotes it (``printable``; a long one cut short)."""
+    value = printable(value)
+    return repr(value) if len(value) <= 24 else f"{value[:20]!r}... ({len(value)} characters)"

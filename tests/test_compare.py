@@ -78,12 +78,14 @@ def test_a_wrong_constant_is_caught(k):
 
 def test_json_object():
     """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", ...}}} with the seven
-    keys per variable; issue 23 adds each scenario's "perceived_motion" block."""
+    keys per variable; issue 23 adds each scenario's "perceived_motion" block, issue 21.4 the
+    scenarios' "params"."""
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.output)
-    assert set(doc) == {"ok", "scenarios"} and doc["ok"] is True
+    assert set(doc) == {"ok", "scenarios", "params"} and doc["ok"] is True
+    assert doc["params"] == {"surge-step": {}}                 # (issue 21.4: none to set)
     groups = doc["scenarios"]["surge-step"]
     assert set(groups) == {"outputs", "states", "perceived_motion"}
     perceived = groups.pop("perceived_motion")

@@ -16,12 +16,13 @@ from typing import Callable, Iterator, Mapping
 import jsbsim
 import numpy as np
 
-from kss747 import checks
+from kss747 import checks, scenario_params
 from kss747.aircraft import cache, loading, pilots
 from kss747.aircraft.loading import Loading
 from kss747.aircraft.model import MODEL, Flight, Progress, Raw, Trim
 from kss747.aircraft.sampling import SPEED_ZERO, history, si
 from kss747.errors import Kss747Error
+from kss747.scenario_params import Parameter
 from kss747.scenarios import History, Scenario, check_seconds, frame_times
 
 SAMPLING = ("frame 0 = trimmed state; frame k = mean of the 6 model steps (t_k - 50 ms, t_k] of "
@@ -128,15 +129,22 @@ def turbulence_doc(severity: int, seed: int, model: str) -> str:
 
 MAX_SEED = 2**31 - 1
 """The largest random seed of a turbulent flight (JSBSim's seed is a 32-bit int)."""
+SEVERITY = Parameter("severity", 4, "the MIL-F-8785C Fig. 7 exceedance curve of the gust "
+                     "intensity: 3 light, 4 moderate, 6 severe", 1, 7)
+SEED = Parameter("seed", 1, "JSBSim's random seed (another seed: another gust history of the "
+                 "same statistics)", 0, MAX_SEED)
+TURBULENCE_MODEL = Parameter("model", "milspec", "JSBSim's Dryden-spectrum turbulence "
+                             "(MIL-F-8785C scale lengths and intensities): milspec (turb-type "
+                             "3) or tustin (turb-type 4)", choices=tuple(TURBULENCE_MODELS))
+TURBULENCE_PARAMETERS = (SEVERITY, SEED, TURBULENCE_MODEL)
+"""What ``turbulence`` takes (``kss747 fly --param``, ``fly --list``, the sweep's
+``[turbulence]``)."""
 
 
-def _turbulence(severity: int = 4, seed: int = 1, model: str = "milspec") -> Plan:
-    checks.text(model, "turbulence model")
-    if model not in TURBULENCE_MODELS:
-        raise Kss747Error(f"turbulence model {model!r}: use one of {sorted(TURBULENCE_MODELS)}")
-    severity = checks.integer(severity, "turbulence severity", 1, 7)
-    seed = checks.integer(seed, "turbulence seed", 0, MAX_SEED)
-
+def _turbulence(severity: int = SEVERITY.default, seed: int = SEED.default,
+                model: str = TURBULENCE_MODEL.default) -> Plan:
+    severity, seed, model = scenario_params.check("turbulence", TURBULENCE_PARAMETERS,
+                                                  severity=severity, seed=seed, model=model)
     settings = {"atmosphere/turb-type": TURBULENCE_MODELS[model],
                 "atmosphere/turbulence/milspec/severity": severity}
     return Plan(loading.CRUISE, _level(4000.0, 250.0), None,
@@ -252,16 +260,20 @@ def described(doc: str, load: Loading) -> str:
             f"in; inertia Ixx {i['ixx']:.3g}, Iyy {i['iyy']:.3g}, Izz {i['izz']:.3g} slug ft^2.")
 
 
-def _scenario(name: str, description: str, **params: object) -> Scenario:
+def _scenario(name: str, description: str, parameters: tuple = (), configure=None,
+              **params: object) -> Scenario:
     text = described(description, _plan(name, params).load)
-    return Scenario(name, text, lambda seconds: fly(name, seconds, **params), "flown")
+    return Scenario(name, text, lambda seconds: fly(name, seconds, **params), "flown",
+                    parameters=parameters, values=tuple(params.items()), configure=configure)
 
 
-def turbulence(severity: int = 4, seed: int = 1, model: str = "milspec") -> Scenario:
-    """Level flight in JSBSim's Milspec (type 3) or Tustin (type 4) turbulence."""
-    _turbulence(severity, seed, model)                       # refuse bad parameters now
-    return _scenario("turbulence", turbulence_doc(severity, seed, model),
-                     severity=severity, seed=seed, model=model)
+def turbulence(severity: int = SEVERITY.default, seed: int = SEED.default,
+               model: str = TURBULENCE_MODEL.default) -> Scenario:
+    """Level flight in JSBSim's Milspec (type 3) or Tustin (type 4) turbulence
+    (``TURBULENCE_PARAMETERS``)."""
+    severity, seed, model = _turbulence(severity, seed, model).params.values()
+    return _scenario("turbulence", turbulence_doc(severity, seed, model), TURBULENCE_PARAMETERS,
+                     turbulence, severity=severity, seed=seed, model=model)
 
 
 SECONDS: dict[str, float] = {"takeoff": 60.0, "roll": 20.0, "turn": 60.0, "touchdown": 60.0,
