@@ -69,11 +69,12 @@ def check(scenario: str, parameters: tuple[Parameter, ...], **values) -> tuple:
 
 
 def _no_such(scenario, name: str) -> ParameterError:
+    where = repr(text.printable(scenario.name))          # (a file's path: all of it)
     if not scenario.parameters:
-        return ParameterError(f"scenario {shown(scenario.name)} has no parameters (given "
-                              f"{shown(name)}; kss747 fly --list shows which have)")
-    return ParameterError(f"scenario {shown(scenario.name)} has no parameter {shown(name)} "
-                          f"(its parameters: {', '.join(p.name for p in scenario.parameters)})")
+        return ParameterError(f"scenario {where} has no parameters (given {shown(name)}; "
+                              "kss747 fly --list shows which have)")
+    return ParameterError(f"scenario {where} has no parameter {shown(name)} (its parameters: "
+                          f"{', '.join(p.name for p in scenario.parameters)})")
 
 
 def configure(scenario, given: Mapping[str, object]):
