@@ -17,7 +17,7 @@ the flight is flown again and the entry replaced; nothing in it is trusted.
 An entry (``ENTRY_FORMAT`` 2) holds every float64 array as its 8 byte planes (``NAME.planes``:
 uint8, 8 x frames, least significant byte first), every member deflated at level 1: the
 exponent and high mantissa bytes of a smooth signal compress well, the low ones hardly, so
-a flown flight-hour takes 19 MB instead of the 35 MB of format 1 (``np.savez``, stored).
+a flown flight-hour takes 21 MB instead of the 40 MB of format 1 (``np.savez``, stored).
 A hit records the entry's last use (its modification time, ``files.read_cache_entry``); each
 entry written is followed by ``sigma2.cache_entries.evict`` down to ``limit()``.
 """
@@ -51,9 +51,9 @@ ENTRY_FORMAT = 2
 another format is never read as this one (it ages out of the cache)."""
 FILE_LIMIT = 64 << 20
 """bytes: the largest entry read, and the most its arrays may inflate to (a flight-hour's
-entry is about 19 MB and inflates to 35 MB; a 60 s one 0.3 MB)."""
+entry is about 21 MB and inflates to 40 MB; a 60 s one 0.35 MB)."""
 MEMBER_LIMIT = 256
-"""The most arrays an entry may hold (a flown history's has 67: 64 channels, t, key, meta)."""
+"""The most arrays an entry may hold (a flown history's has 75: 72 channels, t, key, meta)."""
 DEFLATE_LEVEL = 1
 """zlib level of every member: level 6 (``np.savez_compressed``) makes a flight-hour 2 %
 smaller for 30 % more time."""
