@@ -20,6 +20,9 @@ from sigma2 import translate
 from test_caches import translated_run
 
 REPO = Path(__file__).resolve().parents[1]
+FLOWN = [cache.path_for(cache.cache_key(name, 10, {})).name for name in ("roll", "touchdown")]
+"""The entries of the flights of ``test_flights_and_translations_go_to_the_runs_caches``
+(0.5 s: 10 frames; neither takes parameters)."""
 
 
 def test_flights_and_translations_go_to_the_runs_caches(tmp_path_factory):
@@ -32,7 +35,8 @@ def test_flights_and_translations_go_to_the_runs_caches(tmp_path_factory):
                            "--scenario", "touchdown", "--seconds", "0.5"],
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
-    assert len(list(flights.glob("flown-*.npz"))) == 2           # roll, and the child's flight
+    for name in FLOWN:                                  # roll, and the child's flight
+        assert (flights / name).is_file(), name
     assert list(translations.glob("blocks-*.o"))
 
 
@@ -50,5 +54,5 @@ def test_a_run_leaves_the_users_caches_alone(tmp_path):
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     assert not (home / ".cache" / "kss747").exists()
     assert not (home / ".cache" / "sigma2").exists()
-    assert list(base.glob("caches*/kss747/flown-*.npz"))
+    assert {p.name for p in base.glob("caches*/kss747/flown-*.npz")} == set(FLOWN)  # (+ link)
     assert list(base.glob("caches*/translated/blocks-*.o"))
