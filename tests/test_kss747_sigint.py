@@ -73,7 +73,7 @@ def sweep_spec(runs: int) -> str:
 def sweep_script(out: str, spec: str) -> str:
     """The kss747 sweep of ``spec`` with two workers and ``blocking_flyers.printing``; the
     sweep's own process says "received 2" when both finished runs have reached it."""
-    return textwrap.dedent(f"""
+    return textwrap.dedent("""
         import os
         import sys
         import blocking_flyers
@@ -87,7 +87,7 @@ def sweep_script(out: str, spec: str) -> str:
                 progress(n)
                 got[0] += n
                 if got[0] == blocking_flyers.FINISHED:
-                    os.write(1, f"received {{got[0]}}\\n".encode())
+                    os.write(1, f"received {got[0]}\\n".encode())
             return original(plan, progress=tick, flyer=blocking_flyers.printing, **kwargs)
         sweep.run_sweep = run_sweep
     """) + kss747("sweep", spec, "--workers", "2", "--out", out)
