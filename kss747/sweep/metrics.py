@@ -4,13 +4,15 @@
 patched by symbol, ``constants.patched_image``) and returns its row, or the row of its error: a
 failing run never stops the others.
 
-The simulator's cues (``cue_errors``): the specific force is ``Flight.cab_specific_force`` (the
-program's inertial accelerations MXMDD, MYMDD, MZMDD minus gravity, rotated into cab axes by the
-simulator attitude MYAWSM, MPITCHSM, MROLLSM); the angular rate is the body rate of that attitude,
-p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi) cos(theta),
-r = psi' cos(phi) cos(theta) - theta' sin(phi), with the Euler rates by central differences over
-the 50 ms frames (one-sided at the ends). Both are compared with the aircraft's specific force
-at the motion centroid (``fx_pilot``..) and body rates (``p``, ``q``, ``r``). A scenario file
+The simulator's cues (``cue_errors``, through ``kss747.cues.flight_cab``): the specific force
+is ``Flight.cab_specific_force`` (the program's inertial accelerations MXMDD, MYMDD, MZMDD minus
+gravity, rotated into cab axes by the simulator attitude MYAWSM, MPITCHSM, MROLLSM); the angular
+rate is the body rate of that attitude, p = phi' - psi' sin(theta),
+q = theta' cos(phi) + psi' sin(phi) cos(theta), r = psi' cos(phi) cos(theta) - theta' sin(phi),
+with the Euler rates by central differences over the 50 ms frames (one-sided at the ends). Both
+are compared with the aircraft's specific force at the program's pilot station
+(``fx_station``..) and body rates (``p``, ``q``, ``r``). The spec's ``[cues]`` columns are
+``kss747.cue_columns``. A scenario file
 need not hold those aircraft channels (README "The scenarios"): a cue whose channel the
 history lacks has no error columns (None, an empty cell).
 """
@@ -22,10 +24,9 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from kss747 import catalog
+from kss747 import catalog, cue_columns, cues
 from kss747 import platform as pf
 from kss747.aircraft import turbulence
-from kss747.frame import FRAME_S
 from kss747.harness import fly
 from kss747.scenarios import Scenario
 from kss747.sweep.constants import patched_image
@@ -34,7 +35,8 @@ from kss747.sweep.spec import INPUT_GROUPS, Run
 COMMANDS = (("MXC", "m"), ("MYC", "m"), ("MZC", "m"),
             ("MYAWC", "rad"), ("MPITCHC", "rad"), ("MROLLC", "rad"))
 """The six motion commands (Appendix A) and their SI units."""
-CUES = (("fx", "fx_pilot", "m_s2"), ("fy", "fy_pilot", "m_s2"), ("fz", "fz_pilot", "m_s2"),
+CUES = (("fx", "fx_station", "m_s2"), ("fy", "fy_station", "m_s2"),
+        ("fz", "fz_station", "m_s2"),
         ("p", "p", "rad_s"), ("q", "q", "rad_s"), ("r", "r", "rad_s"))
 """(column stem, aircraft history key, unit) of each compared cue."""
 
@@ -61,24 +63,11 @@ def scenario_of(run: Run):
         _history(run.scenario, run.params, seconds), scales), base.kind)
 
 
-def body_rates(psi: np.ndarray, theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """(F, 3) rad/s body rates p, q, r of a yaw-pitch-roll attitude history sampled every frame
-    (Euler rates by ``np.gradient``: central differences, one-sided at the ends)."""
-    if len(psi) < 2:
-        return np.zeros((len(psi), 3))
-    dpsi, dtheta, dphi = (np.gradient(np.asarray(a, float), FRAME_S) for a in (psi, theta, phi))
-    p = dphi - dpsi * np.sin(theta)
-    q = dtheta * np.cos(phi) + dpsi * np.sin(phi) * np.cos(theta)
-    r = dpsi * np.cos(phi) * np.cos(theta) - dtheta * np.sin(phi)
-    return np.stack([p, q, r], axis=1)
-
-
 def cue_errors(flight) -> dict[str, float | None]:
     """RMS and peak |simulator - aircraft| of each specific-force axis and body rate; None for
     a cue whose aircraft channel the flight's history does not hold."""
-    sim = np.concatenate([flight.cab_specific_force,
-                          body_rates(flight.si["MYAWSM"], flight.si["MPITCHSM"],
-                                     flight.si["MROLLSM"])], axis=1)
+    cab = cues.flight_cab(flight)
+    sim = np.concatenate([cab.specific_force, cab.rates], axis=1)
     out: dict[str, float | None] = {}
     for i, (stem, key, unit) in enumerate(CUES):
         aircraft = flight.history.aircraft.get(key)
@@ -127,7 +116,9 @@ def error_row(exc: BaseException) -> dict[str, Any]:
 def fly_run(run: Run) -> dict[str, Any]:
     """Fly one run and return its row; any error is caught and recorded in the row."""
     try:
-        flight = fly(scenario_of(run), run.seconds, image=patched_image(run.constants))
-        return {"status": "ok", "error": "", **metrics(flight)}
+        image = patched_image(run.constants)
+        flight = fly(scenario_of(run), run.seconds, image=image)
+        return {"status": "ok", "error": "", **metrics(flight),
+                **cue_columns.values(flight, run.cues, image)}
     except Exception as exc:         # a failing run is a row of the table, never the end
         return error_row(exc)

@@ -31,7 +31,7 @@ try:
 except ImportError:                     # Python 3.10: the same parser as the tomli package
     import tomli as tomllib
 
-from kss747 import catalog, checks
+from kss747 import catalog, checks, cue_columns
 from kss747.aircraft import turbulence
 from kss747.errors import Kss747Error, SpecError
 from kss747.scenarios import ScenarioError, check_seconds
@@ -39,6 +39,7 @@ from kss747.sweep.constants import constant
 from sigma2 import files
 from sigma2.asm.dec import DecError
 from sigma2.errors import SourceError
+from sigma2.text import line_column
 
 INPUT_GROUPS = {
     "force": ("MFXWB", "MFYWB", "MFZWB"),
@@ -49,7 +50,7 @@ INPUT_GROUPS = {
 """Input scalings of a variant: a group name or one of its symbols -> factor on that signal."""
 SCALABLE = {s for group in INPUT_GROUPS.values() for s in group}
 TURBULENCE_KEYS = ("severity", "seed", "model")
-TOP_KEYS = ("scenarios", "seconds", "turbulence", "variants")
+TOP_KEYS = ("scenarios", "seconds", "turbulence", "variants", "cues")
 VARIANT_KEYS = ("name", "constants", "scale", "seconds")
 
 SPEC_LIMIT = 1 << 20
@@ -79,6 +80,7 @@ class Run:
     params: tuple[tuple[str, Any], ...] = ()
     constants: tuple[tuple[str, float], ...] = ()
     scales: tuple[tuple[str, float], ...] = ()
+    cues: tuple = ("", ())          # the spec's [cues] columns (kss747.cue_columns)
 
 
 @dataclass(frozen=True)
@@ -89,6 +91,7 @@ class Spec:
     runs: tuple[Run, ...]
     constants: tuple[str, ...]      # every constant symbol a variant patches, in spec order
     scales: tuple[str, ...]         # every scaled group / symbol, in spec order
+    cues: tuple = ("", ())          # the [cues] table (kss747.cue_columns.parse)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -169,7 +172,8 @@ def _parse(path: str, text: str):
         try:
             return json.loads(text, object_pairs_hook=_unique_keys)
         except json.JSONDecodeError as exc:
-            raise SpecError(f"{path}:{exc.lineno}:{exc.colno}: bad JSON: {exc.msg}") from None
+            line, column = line_column(text, exc.pos)        # the one line rule
+            raise SpecError(f"{path}:{line}:{column}: bad JSON: {exc.msg}") from None
         except _Twice as exc:
             raise SpecError(f"{path}: {_key('', str(exc))}: given twice in one object"
                             ) from None
@@ -387,6 +391,7 @@ def load_spec(path: str | os.PathLike) -> Spec:
     where = _Where(path)
     spec = _read(path)
     names, variants_in = _shape(where, spec)
+    cues = cue_columns.parse(spec.get("cues"), where.fail)
     _count(where, spec, names, variants_in)
     for name in dict.fromkeys(names):            # each file read once, however often named
         try:
@@ -402,6 +407,6 @@ def load_spec(path: str | os.PathLike) -> Spec:
         for p in (params if name == "turbulence" else [()]):
             for v in variants:
                 runs.append(Run(len(runs), name, v["seconds"], v["name"], p, v["constants"],
-                                v["scales"]))
+                                v["scales"], cues))
     order = lambda key: tuple(dict.fromkeys(s for r in runs for s, _ in getattr(r, key)))
-    return Spec(path, tuple(runs), order("constants"), order("scales"))
+    return Spec(path, tuple(runs), order("constants"), order("scales"), cues)

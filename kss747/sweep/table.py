@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-from kss747 import checks, outputs
+from kss747 import checks, cue_columns, outputs
 from kss747.errors import OutputError, SweepError, TableError
 from kss747.sweep.constants import constant
 from kss747.sweep.metrics import COMMANDS, CUES
@@ -30,7 +30,8 @@ METRIC_COLUMNS = (
     + ["cpu_mean_us", "cpu_max_us"])
 """The metric columns of every row (after the run's parameters)."""
 TEXT_COLUMNS = {"scenario", "variant", "model", "status", "error", "first_violation"}
-INT_COLUMNS = {"run", "severity", "seed", "frames", "limit_violations", "frames_over_limit"}
+INT_COLUMNS = {"run", "severity", "seed", "frames", "limit_violations", "frames_over_limit",
+               "false_cues"}
 STATUSES = ("ok", "error", "interrupted")
 """A row's ``status``: flown, failed (``error`` says why), not flown (the sweep was stopped)."""
 NOT_FLOWN = {"status": "interrupted", "error": "not flown: the sweep was interrupted (Ctrl-C)"}
@@ -119,7 +120,7 @@ def parameters(run: Run, spec: Spec) -> dict[str, Any]:
 def make_table(spec: Spec, results: Mapping[int, Mapping[str, Any]]) -> Table:
     """The table of ``results`` (run index -> ``fly_run`` row), in run order; a run without a
     result is a row of ``NOT_FLOWN``."""
-    columns = parameter_columns(spec) + METRIC_COLUMNS
+    columns = parameter_columns(spec) + METRIC_COLUMNS + cue_columns.names(spec.cues)
     rows = []
     for run in spec.runs:
         cells = {**parameters(run, spec), **results.get(run.index, NOT_FLOWN)}
@@ -214,10 +215,11 @@ def check_table_path(path: str) -> None:
                              "or name a .csv file") from None
 
 
-def write_table(path: str, table: Table) -> None:
-    """Write the table to exactly ``path`` (CSV or Parquet by suffix), atomically."""
+def write_table(path: str, table: Table, write=outputs.write_file) -> None:
+    """Write the table to exactly ``path`` (CSV or Parquet by suffix), atomically, by ``write``
+    (e.g. a command's ``OutputSet.write``)."""
     path = checks.path(path, "path")
     check_table_path(path)
     checks.instance(table, Table, "table")
     data = parquet_bytes(table) if path.lower().endswith(".parquet") else csv_text(table)
-    outputs.write_file(path, data)
+    write(path, data)
