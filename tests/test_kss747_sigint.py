@@ -21,7 +21,7 @@ from kss747 import cli, sweep
 
 COMMANDS = {
     "fly": ("sigma2.tiers", "run", 1, ["fly", "--scenario", "aileron-step", "--seconds", "600"]),
-    "fly-jsbsim": ("kss747.aircraft.model", "Flight.state", 50,       # inside the model steps
+    "fly-jsbsim": ("kss747.aircraft.recorder", "FrameReader.frame", 50,  # between JSBSim frames
                    ["fly", "--scenario", "roll", "--seconds", "20"]),
     "compare": ("kss747.washout", "run", 1, ["compare", "--scenario", "rest", "--seconds", "1"]),
     "timing": ("sigma2.tiers", "run", 1, ["timing", "--scenario", "rest", "--seconds", "1"]),

@@ -13,7 +13,7 @@ from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kss747 import scenarios, sweep
+from kss747 import scenario_files, scenarios, sweep
 from kss747.cli import main
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError
 
@@ -192,8 +192,8 @@ def test_a_scenario_file_without_aircraft_channels(tmp_path):
     required columns flies (was: KeyError 'fx_pilot' in every run); the cue columns that need
     them are empty, every other metric is there."""
     history = scenarios.KINEMATIC["aileron-step"].history(2.0)
-    lines = [",".join(scenarios.REQUIRED_COLUMNS)]
-    lines += [",".join(repr(float(history.si[c][k])) for c in scenarios.REQUIRED_COLUMNS)
+    lines = [",".join(scenario_files.REQUIRED_COLUMNS)]
+    lines += [",".join(repr(float(history.si[c][k])) for c in scenario_files.REQUIRED_COLUMNS)
               for k in range(len(history.t))]
     path = tmp_path / "bare.csv"
     path.write_text("\n".join(lines) + "\n")
