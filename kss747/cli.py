@@ -2,11 +2,14 @@
 from __future__ import annotations
 
 import functools
+import signal
 import sys
+import threading
 
 import click
 from click.core import ParameterSource
 
+from kss747 import interrupts
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 from kss747.outputs import OutputSet
@@ -20,9 +23,37 @@ DEFAULT_SECONDS = 60.0
 ENGINES = {"reference": "reference interpreter", "fast": "fast interpreter",
            "translated": "fast interpreter, then translated (sigma2.tiers)"}
 """How the summary names ``Flight.interpreter``."""
+INTERRUPTED = interrupts.INTERRUPTED
+"""Exit status after Ctrl-C (``kss747.interrupts``)."""
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class Commands(click.Group):
+    """The ``kss747`` group, one way to stop for every command: Ctrl-C (``interrupts.stop_once``)
+    anywhere in a command ends it with one line on stderr, ``interrupted (Ctrl-C): kss747 CMD
+    stopped[; what it kept]``, and exit status 130; no traceback, no click ``Aborted!``. A
+    command that keeps something (``sweep``: the finished runs) says so in its
+    ``KeyboardInterrupt``'s message. A caller in the same process (``main([...])``, tests) gets
+    its own SIGINT handler back when ``main`` returns."""
+
+    def main(self, args=None, *more, **kwargs):
+        if threading.current_thread() is not threading.main_thread():
+            return super().main(args, *more, **kwargs)
+        previous = signal.signal(signal.SIGINT, interrupts.stop_once)
+        try:
+            return super().main(args, *more, **kwargs)
+        finally:
+            if args is not None:             # (the program itself keeps ignoring to its end)
+                signal.signal(signal.SIGINT, previous)
+
+    def invoke(self, ctx: click.Context):
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt as stop:
+            click.echo(interrupts.stopped(ctx.invoked_subcommand, str(stop)), err=True)
+            ctx.exit(INTERRUPTED)
+
+
+@click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
 def main() -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
@@ -366,13 +397,13 @@ def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | No
 @click.option("--dask", "address", metavar="ADDRESS",
               help="Run on the Dask scheduler at ADDRESS (tcp://host:8786) instead of locally.")
 @click.option("--workers", type=Count(1, 1024),
-              help="Local worker processes (default: one per core; not with --dask).")
+              help="Local worker processes (default: one per core; never more than the runs; "
+                   "not with --dask).")
 @fails_cleanly
 def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | None) -> None:
     """Fly every scenario x variant of the sweep SPEC (TOML or JSON) and write one table of
-    per-run metrics; prints the throughput in flight-hours per wall-hour."""
-    import sys
-
+    per-run metrics; prints the throughput in flight-hours per wall-hour. Ctrl-C stops it: the
+    finished runs are written, the others as rows of status 'interrupted'."""
     from kss747 import catalog, sweep
 
     if address is not None and not address.strip():
@@ -384,21 +415,40 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
     with outputs({"--out": out or "-"}, inputs) as files:     # README "Files": - is stdout
         if not files.to_stdout:
             sweep.check_table_path(out)
-        where = f"the Dask cluster at {address}" if address else "local processes"
+        where = (f"the Dask cluster at {address}" if address else
+                 f"{sweep.local_workers(workers, len(plan.runs))} local worker process(es)")
         click.echo(f"kss747 sweep: {len(plan.runs)} runs of {spec} on {where}", err=True)
-        with click.progressbar(length=len(plan.runs), label="runs", file=sys.stderr,
-                               show_pos=True) as bar:
-            result = sweep.run_sweep(plan, workers=workers, address=address,
-                                     progress=bar.update)
-        if files.to_stdout:
-            files.write(out or "-", sweep.csv_text(result.table))
-        else:
-            sweep.write_table(out, result.table, write=files.write)
-        files.commit()
-    _written(None if files.to_stdout else out, what="table written to")
+        try:
+            with click.progressbar(length=len(plan.runs), label="runs", file=sys.stderr,
+                                   show_pos=True) as bar:
+                result = sweep.run_sweep(plan, workers=workers, address=address,
+                                         progress=bar.update)
+        except sweep.SweepInterrupted as stop:
+            kept = stop.result
+            _put_table(sweep, files, out, kept.table)
+            raise KeyboardInterrupt(
+                f"{stop}; table {_table_place(files, out)}; "
+                f"{len(kept.table.rows) - kept.finished} not flown (status interrupted)"
+            ) from None
+        _put_table(sweep, files, out, result.table)
+    click.echo(f"table {_table_place(files, out)}", err=True)
     click.echo(f"{len(plan.runs)} runs ({result.failed} failed), {result.flown_s / 3600:.4f} "
-               f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} workers: "
-               f"{result.flight_hours_per_wall_hour:.1f} flight-hours per wall-hour", err=True)
+               f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} worker "
+               f"process(es): {result.flight_hours_per_wall_hour:.1f} flight-hours per "
+               "wall-hour", err=True)
+
+
+def _put_table(sweep, files: OutputSet, out: str | None, table) -> None:
+    """Write the table through the command's outputs and put it in place (``commit``)."""
+    if files.to_stdout:
+        files.write(out or "-", sweep.csv_text(table))
+    else:
+        sweep.write_table(out, table, write=files.write)
+    files.commit()
+
+
+def _table_place(files: OutputSet, out: str | None) -> str:
+    return "written to standard output" if files.to_stdout else f"written to {out}"
 
 
 @main.command("omct")
