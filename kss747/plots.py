@@ -184,9 +184,9 @@ def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
     """The Fig. 1-style figure of a ``kss747.harness.Flight``: per rotational axis the
     aircraft's attitude, rate and acceleration beside the simulator's (command, Euler rate after
     washout, body-axis acceleration sum as the program computes it); the specific force per
-    axis (aircraft pilot station vs simulator cab, ``Flight.cab_specific_force``); the six
-    commands; the six leg lengths with the stroke limits. To ``path`` by ``write`` if given
-    (``_writer``)."""
+    axis (the aircraft at the program's pilot station, ``fx_station``.., vs the simulator cab,
+    ``Flight.cab_specific_force``); the six commands; the six leg lengths with the stroke
+    limits. To ``path`` by ``write`` if given (``_writer``)."""
     write = _writer(path, write)
     plt = _pyplot()
     t, a, si = flight.t, flight.history.aircraft, flight.si
@@ -206,9 +206,9 @@ def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
     cab = flight.cab_specific_force
     for col, axis in enumerate("xyz"):
         ax = axes[3, col]
-        key = f"f{axis}_pilot"
+        key = f"f{axis}_station"
         if key in a:
-            ax.plot(t, a[key], label="aircraft, pilot station")
+            ax.plot(t, a[key], label="aircraft, program's pilot station")
         ax.plot(t, cab[:, col], label="simulator cab (MXMDD.., tilt)")
         ax.set_title(f"specific force {axis} (body axes)")
         ax.set_ylabel("m/s^2")
@@ -275,3 +275,71 @@ def plot_compare(path: str | Path, t: np.ndarray, panels: list[ComparePanel], ti
         bottom.set_xlabel("t (s)")
     axes[0, 0].legend(fontsize=8)
     _save(fig, path, write, title + "   (dotted: derived bound)", title_size=10)
+
+
+# ------------------------------------------------------------------ the OMCT
+
+BODE_STYLES = {"emulated": ("tab:red", "-", "o", "emulated (1975 program on sigma2)"),
+               "as_programmed": ("tab:blue", "--", "s", "as-programmed (float)"),
+               "as_written": ("0.45", "-", "^", "as-written (report)"),
+               "prediction": ("k", ":", None, "as-written, analytic (20 Hz)"),
+               "continuous": ("tab:green", ":", None, "report's transfer functions (s)")}
+"""Line colour, style, marker and legend of each curve of an OMCT Bode plot."""
+
+
+def plot_bode(path: str | Path, omega: np.ndarray, curves: dict[str, np.ndarray],
+              title: str, gain_unit: str, dense: np.ndarray | None = None, *,
+              write: Write | None = None) -> None:
+    """One OMCT test in the standard's layout: gain (log) over the phase (deg), both against
+    log frequency (rad/s). ``curves``: name (``BODE_STYLES``) -> complex response at ``omega``,
+    or at ``dense`` (rad/s) for the analytic curves; to ``path`` by ``write`` if given."""
+    write = _writer(path, write)
+    plt = _pyplot()
+    fig, (ax_g, ax_p) = plt.subplots(2, 1, figsize=(7.5, 7), sharex=True)
+    for name, h in curves.items():
+        colour, style, marker, label = BODE_STYLES[name]
+        w = omega if marker else dense
+        ax_g.loglog(w, np.abs(h), color=colour, linestyle=style, marker=marker, ms=4,
+                    label=label)
+        ax_p.semilogx(w, np.degrees(np.unwrap(np.angle(h))), color=colour, linestyle=style,
+                      marker=marker, ms=4)
+    ax_g.set_ylabel(f"gain ({gain_unit})")
+    ax_p.set_ylabel("phase (deg)")
+    ax_p.set_xlabel("frequency (rad/s)")
+    for ax in (ax_g, ax_p):
+        ax.grid(True, which="both", alpha=0.3)
+    ax_g.legend(fontsize=8)
+    _save(fig, path, write, title, title_size=10)
+
+
+# ------------------------------------------------------------------ Fig. 1, both VRRD scales
+
+FIG1_PANELS = (("bank", "phi", "MROLLC", "deg"), ("roll rate", "p", "MROLLMD", "deg/s"),
+               ("roll acceleration", "pdot", "SROLLDD", "deg/s^2"))
+"""Fig. 1's three panels: title, aircraft channel, simulator word, unit."""
+
+
+def plot_fig1_scales(path: str | Path, flights: dict, agreement: dict, *,
+                     write: Write | None = None) -> None:
+    """Fig. 1's three panels (aircraft vs simulator) in one row per VRRD scale of ``flights``
+    (scale -> ``Flight``), each row's roll-acceleration agreement (``kss747.fig1``) noted. To
+    ``path`` by ``write`` if given (``_writer``)."""
+    write = _writer(path, write)
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(flights), 3, figsize=(15, 4 * len(flights)), sharex=True,
+                             squeeze=False)
+    deg = 180 / np.pi
+    for row, (scale, f) in enumerate(flights.items()):
+        for ax, (what, craft, sim, unit) in zip(axes[row], FIG1_PANELS):
+            ax.plot(f.t, f.history.aircraft[craft] * deg, label=f"aircraft {craft}")
+            ax.plot(f.t, f.si[sim] * deg, label=f"simulator {sim}")
+            ax.set_title(f"{what}, VRRD at {scale:g} rad/s^2")
+            ax.set_ylabel(unit)
+            ax.legend(loc="best", fontsize=8)
+        a = agreement[scale]
+        axes[row, 2].text(0.02, 0.05, f"slope {a['slope']:.2f}, r = {a['correlation']:.3f}",
+                          transform=axes[row, 2].transAxes)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    _save(fig, path, write, "Fig. 1 (aileron-step): aircraft vs simulator under both VRRD "
+          "scales")
