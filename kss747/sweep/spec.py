@@ -17,7 +17,6 @@
 """
 from __future__ import annotations
 
-import inspect
 import itertools
 import json
 import math
@@ -33,6 +32,7 @@ except ImportError:                     # Python 3.10: the same parser as the to
 
 from kss747 import catalog, checks, cue_columns
 from kss747.aircraft import turbulence
+from kss747.aircraft.flown import TURBULENCE_PARAMETERS
 from kss747.errors import Kss747Error, SpecError
 from kss747.scenarios import ScenarioError, check_seconds
 from kss747.sweep.constants import constant
@@ -49,7 +49,7 @@ INPUT_GROUPS = {
 }
 """Input scalings of a variant: a group name or one of its symbols -> factor on that signal."""
 SCALABLE = {s for group in INPUT_GROUPS.values() for s in group}
-TURBULENCE_KEYS = ("severity", "seed", "model")
+TURBULENCE_KEYS = tuple(p.name for p in TURBULENCE_PARAMETERS)
 TOP_KEYS = ("scenarios", "seconds", "turbulence", "variants", "cues")
 VARIANT_KEYS = ("name", "constants", "scale", "seconds")
 
@@ -280,11 +280,11 @@ def _seconds(where: _Where, value, key: str) -> list[float]:
 
 def _scenario_params(where: _Where, table: dict) -> list[tuple[tuple[str, Any], ...]]:
     """The turbulence parameter combinations: the product of the lists of ``[turbulence]``,
-    each complete (``kss747.aircraft.turbulence``'s defaults for what the spec leaves out);
-    each value checked once by ``turbulence`` itself."""
+    each complete (the declared defaults, ``TURBULENCE_PARAMETERS``, for what the spec leaves
+    out); each value checked once by ``turbulence`` itself."""
     axes = []
-    for key in (k for k in TURBULENCE_KEYS if k in table):
-        kind = str if key == "model" else int
+    for parameter in (p for p in TURBULENCE_PARAMETERS if p.name in table):
+        key, kind = parameter.name, str if parameter.choices else int
         axis = []
         for at, v in where.items(table[key], f"turbulence.{key}"):
             if not isinstance(v, kind) or isinstance(v, bool):
@@ -296,7 +296,7 @@ def _scenario_params(where: _Where, table: dict) -> list[tuple[tuple[str, Any], 
                 where.fail(at, str(exc))
             axis.append((key, v))
         axes.append(axis)
-    defaults = {k: p.default for k, p in inspect.signature(turbulence).parameters.items()}
+    defaults = {p.name: p.default for p in TURBULENCE_PARAMETERS}
     return [tuple({**defaults, **dict(c)}.items()) for c in itertools.product(*axes)]
 
 
