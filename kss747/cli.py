@@ -1,12 +1,15 @@
-"""The ``kss747`` command: ``fly | platform`` (and, later, ``compare | timing | plot``)."""
+"""The ``kss747`` command: ``fly | platform | timing | compare | sweep | cache``."""
 from __future__ import annotations
 
 import functools
+import signal
 import sys
+import threading
 
 import click
 from click.core import ParameterSource
 
+from kss747 import interrupts
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 from kss747.outputs import OutputSet
@@ -20,9 +23,37 @@ DEFAULT_SECONDS = 60.0
 ENGINES = {"reference": "reference interpreter", "fast": "fast interpreter",
            "translated": "fast interpreter, then translated (sigma2.tiers)"}
 """How the summary names ``Flight.interpreter``."""
+INTERRUPTED = interrupts.INTERRUPTED
+"""Exit status after Ctrl-C (``kss747.interrupts``)."""
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class Commands(click.Group):
+    """The ``kss747`` group, one way to stop for every command: Ctrl-C (``interrupts.stop_once``)
+    anywhere in a command ends it with one line on stderr, ``interrupted (Ctrl-C): kss747 CMD
+    stopped[; what it kept]``, and exit status 130; no traceback, no click ``Aborted!``. A
+    command that keeps something (``sweep``: the finished runs) says so in its
+    ``KeyboardInterrupt``'s message. A caller in the same process (``main([...])``, tests) gets
+    its own SIGINT handler back when ``main`` returns."""
+
+    def main(self, args=None, *more, **kwargs):
+        if threading.current_thread() is not threading.main_thread():
+            return super().main(args, *more, **kwargs)
+        previous = signal.signal(signal.SIGINT, interrupts.stop_once)
+        try:
+            return super().main(args, *more, **kwargs)
+        finally:
+            if args is not None:             # (the program itself keeps ignoring to its end)
+                signal.signal(signal.SIGINT, previous)
+
+    def invoke(self, ctx: click.Context):
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt as stop:
+            click.echo(interrupts.stopped(ctx.invoked_subcommand, str(stop)), err=True)
+            ctx.exit(INTERRUPTED)
+
+
+@click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
 def main() -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
@@ -97,6 +128,23 @@ def _written(*paths: str | None, what: str = "saved") -> None:
             click.echo(f"{what} {path}", err=True)
 
 
+PARAM = click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
+                     help="Set a parameter of the scenario (repeat for several; kss747 fly "
+                          "--list shows each scenario's, with its default and values).")
+"""The scenario parameters of ``fly``, ``timing`` and ``compare`` (``_configured``)."""
+
+
+def _configured(ctx: click.Context, scenario, params: tuple[str, ...]):
+    """``scenario`` (a ``Scenario``) with the ``--param`` values ``params``; a parameter it
+    does not have, one given twice or a bad value is a usage error (exit status 2)."""
+    from kss747 import scenario_params
+    from kss747.errors import ParameterError
+    try:
+        return scenario_params.configure(scenario, scenario_params.from_text(scenario, params))
+    except ParameterError as exc:
+        raise click.BadParameter(str(exc), ctx=ctx, param_hint="'--param'") from None
+
+
 @main.command("fly")
 @click.option("--scenario", "scenario_name", default=None, metavar="NAME|FILE",
               help="A named scenario (see --list) or a CSV/NPZ file of SI columns "
@@ -112,17 +160,19 @@ def _written(*paths: str | None, what: str = "saved") -> None:
 @click.option("--saturate", is_flag=True,
               help="Clip inputs outside their word's range and report the frames "
                    "(default: refuse the run).")
+@PARAM
 @click.option("--list", "list_only", is_flag=True,
-              help="List the scenarios and exit (takes no other option).")
+              help="List the scenarios and their parameters and exit (takes no other "
+                   "option).")
 @click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
 def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
             out: str | None, csv_path: str | None, plot: str | None, reference: bool,
-            saturate: bool, list_only: bool) -> None:
+            saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
     """Fly the main job: MAINMN1 then MAINMN2 (1975) every 50 ms frame on the emulated
     Sigma 2, fed by a scenario, the six commands turned into leg lengths."""
-    from kss747 import catalog, harness, plots
+    from kss747 import catalog, harness, plots, scenario_params
     from kss747.scenarios import check_seconds
 
     scenario = catalog.get(catalog.DEFAULT if scenario_name is None else scenario_name)
@@ -130,7 +180,10 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
         _alone(ctx, "list_only")
         for name, sc in catalog.scenarios().items():
             click.echo(f"{name:18s} {sc.kind:9s} {sc.description}")
+            for line in scenario_params.listing(sc):
+                click.echo(f"{'':28s} {line}")
         return
+    scenario = _configured(ctx, scenario, params)
     if seconds is not None:
         check_seconds(seconds)
     seconds = seconds if seconds is not None else scenario.seconds or DEFAULT_SECONDS
@@ -184,6 +237,7 @@ def format_summary(flight) -> str:
 
     import numpy as np
 
+    from kss747 import scenario_params
     from kss747 import variables as V
     from kss747.platform import default_geometry
     from sigma2.timing import DEFAULT_TIMING
@@ -192,6 +246,9 @@ def format_summary(flight) -> str:
     source = flight.meta.get("model") or ("scenario file" if "file" in flight.meta
                                           else "kinematic motion, kss747.scenarios")
     lines = [f"kss747 fly: scenario {flight.scenario} ({source})"]
+    params = scenario_params.recorded(flight.meta)
+    if params:
+        lines.append(f"parameters      : {scenario_params.assigned(params)}")
     if "trim" in flight.meta:
         lines.append(f"trim            : {flight.meta['trim']}")
     lines.append(f"frames          : {flight.frames} x 50 ms = {flight.frames * FRAME_S:g} s, "
@@ -260,6 +317,25 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
     _written(plot_path, what="plot written to")
 
 
+@main.command("view")
+@click.argument("flight", type=click.Path(dir_okay=False))
+@click.option("-o", "--out", type=click.Path(dir_okay=False), default=None,
+              help="Write the page to exactly FILE [default: FLIGHT with the suffix .html].")
+@fails_cleanly
+def view_cmd(flight: str, out: str | None) -> None:
+    """Write one self-contained HTML page of the saved flight FLIGHT (kss747 fly --out): the
+    motion base in 3-D, animated, beside the time histories and the limit violations."""
+    from pathlib import Path
+
+    from kss747 import view
+
+    out = out or str(Path(flight).with_suffix(".html"))
+    with outputs({"--out": out}, [flight]) as files:      # README "Files": - is stdout
+        files.write(out, view.page_html(view.read_flight(flight)))
+        files.commit()
+    _written(None if files.to_stdout else out, what="page written to")
+
+
 @main.command("timing")
 @click.option("--scenario", default="takeoff", show_default=True,
               help="Scenario to fly (a catalog name or a scenario file).")
@@ -272,9 +348,12 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
 @click.option("--listing", "listing_path", type=click.Path(dir_okay=False),
               help="Write the per-source-line profile (the listings of MAINMN1, MAINMN2, LOOKY "
                    "and EXEC with executions and us per frame per line) to FILE.")
+@PARAM
+@click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
-def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str | None) -> None:
+def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+               listing_path: str | None, params: tuple[str, ...]) -> None:
     """Modelled CPU time of every frame per program beside the report's Tables 3 and 4."""
     import json
 
@@ -284,8 +363,9 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
     from sigma2.timing import DEFAULT_TIMING
 
     check_seconds(seconds)
+    configured = _configured(ctx, catalog.get(scenario), params)
     with outputs({"--listing": listing_path}, catalog.scenario_files([scenario])) as files:
-        flight = harness.fly(scenario, seconds, profile=True)
+        flight = harness.fly(configured, seconds, profile=True)
         report = tr.from_flight(flight, DEFAULT_TIMING)
         if listing_path:
             image = harness.build_image()
@@ -311,10 +391,12 @@ def timing_cmd(scenario: str, seconds: float, as_json: bool, listing_path: str |
 @click.option("--departures", is_flag=True,
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
+@PARAM
+@click.pass_context
 @fails_cleanly
 @shows_aircraft_progress
-def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | None,
-                departures: bool) -> None:
+def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+                plot_dir: str | None, departures: bool, params: tuple[str, ...]) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
     Exit status 1 when a difference exceeds its bound."""
     import json
@@ -324,13 +406,17 @@ def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | No
     from kss747.scenarios import check_seconds
 
     check_seconds(seconds)
+    if scenario == "all" and params:
+        raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
+                                 "kss747 fly --list shows each one's)", ctx=ctx,
+                                 param_hint="'--param'")
     names = catalog.names() if scenario == "all" else [scenario]
-    scenarios = [catalog.get(n) for n in names]
+    scenarios = [_configured(ctx, catalog.get(n), params) for n in names]
     if departures:
         if as_json or plot_dir:
             raise click.UsageError("--departures prints a Markdown table; it takes neither "
                                    "--json nor --plot")
-        click.echo(compare.departures_markdown(compare.departures(names, seconds)))
+        click.echo(compare.departures_markdown(compare.departures(scenarios, seconds)))
         return
     paths = {}
     if plot_dir:
@@ -366,13 +452,13 @@ def compare_cmd(scenario: str, seconds: float, as_json: bool, plot_dir: str | No
 @click.option("--dask", "address", metavar="ADDRESS",
               help="Run on the Dask scheduler at ADDRESS (tcp://host:8786) instead of locally.")
 @click.option("--workers", type=Count(1, 1024),
-              help="Local worker processes (default: one per core; not with --dask).")
+              help="Local worker processes (default: one per core; never more than the runs; "
+                   "not with --dask).")
 @fails_cleanly
 def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | None) -> None:
     """Fly every scenario x variant of the sweep SPEC (TOML or JSON) and write one table of
-    per-run metrics; prints the throughput in flight-hours per wall-hour."""
-    import sys
-
+    per-run metrics; prints the throughput in flight-hours per wall-hour. Ctrl-C stops it: the
+    finished runs are written, the others as rows of status 'interrupted'."""
     from kss747 import catalog, sweep
 
     if address is not None and not address.strip():
@@ -384,21 +470,40 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
     with outputs({"--out": out or "-"}, inputs) as files:     # README "Files": - is stdout
         if not files.to_stdout:
             sweep.check_table_path(out)
-        where = f"the Dask cluster at {address}" if address else "local processes"
+        where = (f"the Dask cluster at {address}" if address else
+                 f"{sweep.local_workers(workers, len(plan.runs))} local worker process(es)")
         click.echo(f"kss747 sweep: {len(plan.runs)} runs of {spec} on {where}", err=True)
-        with click.progressbar(length=len(plan.runs), label="runs", file=sys.stderr,
-                               show_pos=True) as bar:
-            result = sweep.run_sweep(plan, workers=workers, address=address,
-                                     progress=bar.update)
-        if files.to_stdout:
-            files.write(out or "-", sweep.csv_text(result.table))
-        else:
-            sweep.write_table(out, result.table, write=files.write)
-        files.commit()
-    _written(None if files.to_stdout else out, what="table written to")
+        try:
+            with click.progressbar(length=len(plan.runs), label="runs", file=sys.stderr,
+                                   show_pos=True) as bar:
+                result = sweep.run_sweep(plan, workers=workers, address=address,
+                                         progress=bar.update)
+        except sweep.SweepInterrupted as stop:
+            kept = stop.result
+            _put_table(sweep, files, out, kept.table)
+            raise KeyboardInterrupt(
+                f"{stop}; table {_table_place(files, out)}; "
+                f"{len(kept.table.rows) - kept.finished} not flown (status interrupted)"
+            ) from None
+        _put_table(sweep, files, out, result.table)
+    click.echo(f"table {_table_place(files, out)}", err=True)
     click.echo(f"{len(plan.runs)} runs ({result.failed} failed), {result.flown_s / 3600:.4f} "
-               f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} workers: "
-               f"{result.flight_hours_per_wall_hour:.1f} flight-hours per wall-hour", err=True)
+               f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} worker "
+               f"process(es): {result.flight_hours_per_wall_hour:.1f} flight-hours per "
+               "wall-hour", err=True)
+
+
+def _put_table(sweep, files: OutputSet, out: str | None, table) -> None:
+    """Write the table through the command's outputs and put it in place (``commit``)."""
+    if files.to_stdout:
+        files.write(out or "-", sweep.csv_text(table))
+    else:
+        sweep.write_table(out, table, write=files.write)
+    files.commit()
+
+
+def _table_place(files: OutputSet, out: str | None) -> str:
+    return "written to standard output" if files.to_stdout else f"written to {out}"
 
 
 @main.command("omct")
@@ -433,3 +538,35 @@ def omct_cmd(tests: tuple[int, ...], as_json: bool, plot_dir: str | None, scale:
             else omct_report.text(result))
         files.commit()
     _written(*paths.values(), what="plot written to")
+
+
+@main.command("cache")
+@click.option("--list", "listed", is_flag=True,
+              help="Also list each entry, least recently used first: a flight's scenario, "
+                   "parameters, duration, size and last use.")
+@click.option("--clear", "clear_flights", is_flag=True,
+              help="Remove every entry of the flight cache (nothing else in its directory).")
+@click.option("--clear-translations", is_flag=True,
+              help="Remove every entry of the translation cache (sigma2's compiled code).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
+@fails_cleanly
+def cache_cmd(listed: bool, clear_flights: bool, clear_translations: bool,
+              as_json: bool) -> None:
+    """Where the flight cache and the translation cache are, their entries, size and limit
+    (the least recently used entries go first); --clear empties the flight cache."""
+    import json
+
+    from kss747 import cache_report as cr
+
+    cleared = [k for k, on in ((cr.FLIGHTS, clear_flights),
+                               (cr.TRANSLATIONS, clear_translations)) if on]
+    if cleared and listed:
+        raise click.UsageError("--list shows the caches; it takes no --clear")
+    if cleared:
+        done = {k.key: cr.clear(k) for k in cleared}
+        click.echo(json.dumps({"cleared": done}, indent=1) if as_json else
+                   "\n".join(cr.format_cleared(k, done[k.key]) for k in cleared))
+        return
+    found = {k.key: cr.report(k, listed) for k in cr.KINDS}
+    click.echo(json.dumps(found, indent=1) if as_json else
+               "\n".join(cr.format_text(k, found[k.key]) for k in cr.KINDS))
