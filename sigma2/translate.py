@@ -9,8 +9,10 @@ LLVM (llvmlite, numba's own binding). Its object code, and the library's IR, are
 under ``cache_directory()``, named by the hash of the code, the translator's and the kernels'
 sources, numba's and llvmlite's versions and the host CPU, so the next run of the same code
 loads it at once; the process runs that code, so the cache is used only as ``sigma2.files``
-allows (a private directory, regular files of bounded size). A compiled numba loop (``_fly``:
-a ``job.Job``, as ``fast.py``'s loop takes) calls those functions for runs of blocks and
+allows (a private directory, regular files of bounded size); it keeps at most
+``cache_limit()`` bytes, the least recently used entries evicted first
+(``sigma2.cache_entries``). A compiled numba loop (``_fly``: a ``job.Job``, as ``fast.py``'s
+loop takes) calls those functions for runs of blocks and
 interprets everything else.
 
 Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
@@ -27,6 +29,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import warnings
 from collections import OrderedDict
 from pathlib import Path
@@ -40,9 +43,9 @@ from numba import njit
 from numba.core import types
 from numba.extending import intrinsic
 
-from sigma2 import blocks, codegen, fast, files, isa, jit, kernels, state
+from sigma2 import blocks, cache_entries, codegen, fast, files, isa, jit, kernels, state
 from sigma2 import job as layout
-from sigma2.errors import CacheWarning, SourceError
+from sigma2.errors import CacheWarning, SettingError, SourceError
 from sigma2.job import BUDGET, EXECUTED, FRAME, START, STATUS_DONE, STATUS_SLICE, UNTIL
 from sigma2.state import N_COUNTERS, Counter, MachineState
 
@@ -84,6 +87,19 @@ def _stamp(key: bytes, tm) -> str:
 KEPT_LIMIT = 64 << 20
 """bytes: the largest translation-cache file read (the KSS code's object code is 36 KB, the
 kernel library's IR 60 KB)."""
+ENTRY = re.compile(r"(blocks-[0-9a-f]{32}\.o|kernels-[0-9a-f]{32}\.ll)")
+"""The names of the translation cache's entries (``_stamp``): object code, kernel libraries."""
+LIMIT = 100_000_000
+"""bytes: what the translation cache keeps unless ``$SIGMA2_TRANSLATE_LIMIT`` says otherwise
+(about 2,800 translations of the KSS code's size)."""
+LIMIT_VARIABLE = "SIGMA2_TRANSLATE_LIMIT"
+
+
+def cache_limit() -> int:
+    """bytes: the translation cache's size limit, ``$SIGMA2_TRANSLATE_LIMIT``
+    (``cache_entries.limit``: ``100M``, ``1G``; ``0`` keeps nothing), else ``LIMIT``; a
+    ``SettingError`` if it holds no size."""
+    return cache_entries.limit(LIMIT_VARIABLE, LIMIT)
 
 
 def _kept_directory() -> str | None:
@@ -99,15 +115,34 @@ def _kept_directory() -> str | None:
         return None
 
 
+def _keep(directory: str, name: str, data: bytes) -> None:
+    """Put ``data`` in the translation cache as ``name``, then evict the least recently used
+    entries beyond ``cache_limit()`` (``0``: nothing is kept); a failure, or a limit that is
+    no size (the default is used then), is a ``CacheWarning``."""
+    try:
+        limit = cache_limit()
+    except SettingError as exc:
+        warnings.warn(f"{exc}; the default {cache_entries.format_size(LIMIT)} is used",
+                      CacheWarning)
+        limit = LIMIT
+    try:
+        if limit:
+            files.write_cache_entry(directory, name, data)
+        cache_entries.evict(directory, ENTRY, limit, keep=frozenset([name]))
+    except SourceError as exc:
+        warnings.warn(str(exc), CacheWarning)
+
+
 def _kept(name: str, build: Callable[[], bytes]) -> bytes:
     """``build()``, kept in the translation cache as entry ``name``: from there if an entry
     holds it whole (``files.read_cache_entry``: a regular file of this user's of at most
-    ``KEPT_LIMIT`` bytes; then its SHA-256 first), else built and put there
-    (``files.write_cache_entry``). An entry refused, or a cache that cannot be used, is a
-    ``CacheWarning``; the entry is built again and replaced."""
+    ``KEPT_LIMIT`` bytes; then its SHA-256 first; its use recorded), else built and put there
+    (``_keep``). An entry refused, or a cache that cannot be used, is a ``CacheWarning``; the
+    entry is built again and replaced."""
     directory = _kept_directory()
     try:
-        kept = files.read_cache_entry(directory, name, KEPT_LIMIT) if directory else None
+        kept = (files.read_cache_entry(directory, name, KEPT_LIMIT, touch=True) if directory
+                else None)
         if kept is not None and (len(kept) <= 32
                                  or hashlib.sha256(kept[32:]).digest() != kept[:32]):
             raise SourceError(os.path.join(directory, name), 0, 0, "cache entry refused: it "
@@ -119,10 +154,7 @@ def _kept(name: str, build: Callable[[], bytes]) -> bytes:
         return kept[32:]
     data = build()
     if directory:
-        try:
-            files.write_cache_entry(directory, name, hashlib.sha256(data).digest() + data)
-        except SourceError as exc:
-            warnings.warn(str(exc), CacheWarning)
+        _keep(directory, name, hashlib.sha256(data).digest() + data)
     return data
 
 
