@@ -326,11 +326,12 @@ def test_a_translation_hit_is_a_use_and_the_oldest_translations_go(caches, monke
     assert translated_run(translations) == first
     assert time.time() - entry.stat().st_mtime < 500                    # the hit: a use
     size = entry.stat().st_size
+    (library,) = translations.glob("kernels-*.ll")      # the kernel library linked in
     planted = sized(translations, [size] * 3, lambda i: f"blocks-{i:032x}.o")
-    monkeypatch.setenv("SIGMA2_TRANSLATE_LIMIT", str(2 * size))
+    monkeypatch.setenv("SIGMA2_TRANSLATE_LIMIT", str(2 * size + library.stat().st_size))
     entry.unlink()
     assert translated_run(translations) == first                        # compiled, kept
-    assert sorted(translations.iterdir()) == sorted([entry, planted[-1]])
+    assert sorted(translations.iterdir()) == sorted([entry, planted[-1], library])
 
 
 def test_a_bad_translation_limit_is_a_warning_and_the_default(caches, monkeypatch):
@@ -414,11 +415,12 @@ def test_kss747_cache_clear_empties_the_flight_cache_only(caches, tmp_path):
     assert out == (f"flight cache: removed 1 file ({cache_entries.format_size(size)}) from "
                    f"{flights}; 2 other files left as they are\n")
     assert sorted(p.name for p in flights.iterdir()) == sorted(["README", name(9)])
-    assert victim.read_bytes() == b"keep me" and len(list(translations.iterdir())) == 1
+    assert victim.read_bytes() == b"keep me"
+    assert sorted(p.name.split("-")[0] for p in translations.iterdir()) == ["blocks", "kernels"]
     code, out, err = run("--clear-translations", "--json")
     assert code == 0, err
     cleared = json.loads(out)["cleared"]["translation_cache"]
-    assert cleared["removed"] == 1 and cleared["entries"] == 0
+    assert cleared["removed"] == 2 and cleared["entries"] == 0     # object code, kernel library
     assert list(translations.iterdir()) == []
     code, out, err = run("--clear", "--clear-translations")
     assert code == 0 and out.count("removed 0 files") == 2
