@@ -20,11 +20,11 @@ from interrupting import INSIDE, TESTS_ON_PATH, assert_interrupted, interrupt, k
 from kss747 import cli, sweep
 
 COMMANDS = {
-    "fly": ("sigma2.tiers", "run", 1, ["fly", "--scenario", "aileron-step", "--seconds", "600"]),
+    "fly": ("sigma2.tiers", "call", 1, ["fly", "--scenario", "aileron-step", "--seconds", "600"]),
     "fly-jsbsim": ("kss747.aircraft.recorder", "FrameReader.frame", 50,  # between JSBSim frames
                    ["fly", "--scenario", "roll", "--seconds", "20"]),
     "compare": ("kss747.washout", "run", 1, ["compare", "--scenario", "rest", "--seconds", "1"]),
-    "timing": ("sigma2.tiers", "run", 1, ["timing", "--scenario", "rest", "--seconds", "1"]),
+    "timing": ("sigma2.tiers", "call", 1, ["timing", "--scenario", "rest", "--seconds", "1"]),
     "platform": ("kss747.platform.description", "single_dof_limits", 1, ["platform"]),
 }
 
