@@ -11,7 +11,7 @@ from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 from kss747.outputs import OutputSet
 from kss747.scenarios import MAX_SECONDS
-from sigma2.errors import Sigma2Error, UsageError
+from sigma2.errors import Sigma2Error, UsageError, one_line_warnings
 from sigma2.options import Count, Real
 from sigma2.text import printable
 
@@ -25,6 +25,7 @@ ENGINES = {"reference": "reference interpreter", "fast": "fast interpreter",
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 def main() -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
+    one_line_warnings()          # a refused cache: one line on stderr
 
 
 def fails_cleanly(command):
@@ -378,3 +379,37 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
     click.echo(f"{len(plan.runs)} runs ({result.failed} failed), {result.flown_s / 3600:.4f} "
                f"flight-hours in {result.wall_s:.1f} s wall on {result.workers} workers: "
                f"{result.flight_hours_per_wall_hour:.1f} flight-hours per wall-hour", err=True)
+
+
+@main.command("omct")
+@click.option("--test", "tests", type=Count(1, 10), multiple=True, metavar="N",
+              help="Run test N only (1-10; repeat for several) [default: all ten].")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
+@click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
+              help="Write a Bode plot per test to DIR/omct-test-N.png.")
+@click.option("--scale", type=Real(0.01, 2.0), default=1.0, show_default=True,
+              help="Multiply every input amplitude by this (quantisation shows at small "
+                   "amplitudes).")
+@fails_cleanly
+def omct_cmd(tests: tuple[int, ...], as_json: bool, plot_dir: str | None, scale: float) -> None:
+    """The Objective Motion Cueing Test (ICAO 9625): ten frequency responses from the aircraft
+    at the pilot reference point to the cab, emulated, as-programmed and as-written."""
+    import json
+    from pathlib import Path
+
+    from kss747 import omct, omct_report
+
+    numbers = omct.check_tests(tests or omct.TESTS)
+    paths = {}
+    if plot_dir:
+        if not Path(plot_dir).is_dir():
+            raise click.ClickException(f"{plot_dir}: no such directory (for --plot)")
+        paths = omct_report.plot_paths(plot_dir, numbers)
+    with outputs({f"--plot (test {n})": path for n, path in paths.items()}) as files:
+        result = omct.run(numbers, scale)
+        omct_report.plot(result, paths, write=files.write)
+        say = _report(files)
+        say(json.dumps(omct_report.as_json(result), indent=1) if as_json
+            else omct_report.text(result))
+        files.commit()
+    _written(*paths.values(), what="plot written to")

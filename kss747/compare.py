@@ -260,8 +260,8 @@ class Row:
 @dataclass(frozen=True)
 class ScenarioComparison:
     """Everything one scenario's comparison computed (rows by symbol, and the three runs);
-    ``cues``: of a scenario with the aircraft's channels, the cue errors of the cab's achieved
-    motion and, prefixed ``cmd_``, of the commanded one (``sweep.cue_errors``)."""
+    of a scenario with the aircraft's channels, the perceived motion and the cue errors of the
+    cab's achieved motion and, prefixed ``cmd_``, of the commanded one (``sweep.cue_errors``)."""
 
     name: str
     t: np.ndarray
@@ -269,7 +269,8 @@ class ScenarioComparison:
     emulator: dict[str, np.ndarray]       # signed words per frame
     programmed: ref.Run                   # fraction units
     written: dict[str, np.ndarray]        # SI
-    cues: Mapping[str, float] = field(default_factory=dict)
+    perceived: object = None              # kss747.perception.Assessment of the flight, or None
+    cue_errors: Mapping[str, float] = field(default_factory=dict)   # sweep.cue_errors
 
     @property
     def ok(self) -> bool:
@@ -370,12 +371,14 @@ def compare_scenario(scenario, seconds: float) -> ScenarioComparison:
         flight = harness.fly(scenario, seconds)
     except Sigma2Error as exc:
         raise CompareError(str(exc)) from None
-    from kss747.sweep import CUES, cue_errors
-    compared = compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
-                             emulator=emulator_words(flight.words))
-    if any(key not in flight.history.aircraft for _, key, _ in CUES):
-        return compared                  # a scenario file without the aircraft's channels
-    return replace(compared, cues=cue_errors(flight))
+    from kss747 import cues, perception
+    from kss747.sweep import cue_errors
+    c = compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
+                      emulator=emulator_words(flight.words))
+    try:                                 # the cues, where the history has the aircraft's
+        return replace(c, perceived=perception.assess(flight), cue_errors=cue_errors(flight))
+    except cues.CueError:
+        return c
 
 
 # ------------------------------------------------------------------ reports
@@ -390,13 +393,17 @@ def compare_all(names, seconds: float = DEFAULT_SECONDS) -> dict[str, ScenarioCo
 
 
 def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
-    """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...}}}}``."""
+    """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...},
+    "perceived_motion": {...} or None, "cue_errors": {...} or None}}}``
+    (``perception.Assessment.as_json``, ``sweep.cue_errors``)."""
     scenarios = {}
     for name, c in results.items():
         groups = {"outputs": {}, "states": {}}
         for n, r in c.rows.items():
             groups["outputs" if r.role == "output" else "states"][n] = r.as_json()
-        scenarios[name] = groups | ({"cues": dict(c.cues)} if c.cues else {})
+        groups["perceived_motion"] = c.perceived.as_json() if c.perceived else None
+        groups["cue_errors"] = dict(c.cue_errors) or None
+        scenarios[name] = groups
     return {"ok": all(c.ok for c in results.values()), "scenarios": scenarios}
 
 
@@ -416,13 +423,17 @@ def table(c: ScenarioComparison) -> str:
         lines.append(f"{r.symbol:<9} {r.role:<6} {r.max_lsb:8.2f} {r.rms_lsb:8.2f} "
                      f"{r.bound_lsb:8.2f} {r.max_si:10.3g} {r.unit:<8} "
                      f"{_g(r.written_max_si):>12}  {mark}")
-    if c.cues:
+    if c.cue_errors:
         from kss747.sweep import CUES
-        lines.append("cues, |cab - aircraft| RMS / peak (specific force m/s^2, rates rad/s):")
+        lines += ["", "cue errors, |cab - aircraft| RMS / peak (specific force m/s^2, rates "
+                  "rad/s):"]
         for prefix, what in (("", "achieved "), ("cmd_", "commanded")):
             lines.append(f"  {what} " + "  ".join(
-                f"{stem} {c.cues[f'{prefix}{stem}_rms_{unit}']:.3g}/"
-                f"{c.cues[f'{prefix}{stem}_peak_{unit}']:.3g}" for stem, _, unit in CUES))
+                f"{stem} {c.cue_errors[f'{prefix}{stem}_rms_{unit}']:.3g}/"
+                f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}" for stem, _, unit in CUES))
+    if c.perceived is not None:
+        from kss747 import perception
+        lines += ["", perception.table(c.perceived, c.name)]
     return "\n".join(lines)
 
 

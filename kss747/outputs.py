@@ -6,20 +6,19 @@ the application reads every run from (``kss747.inputs.program_files``): no outpu
 point to, a file in one of them. The outputs are then rendered (``write``) and put in place
 together (``commit``). Refusals and write failures are ``OutputError``s.
 
-``write_file`` / ``write_npz`` write one file at once, by the same rule without the inputs.
+``write_file`` writes one file at once, by the same rule without the inputs. (The flight cache
+writes its entries by the cache rule of ``sigma2.files``, not this one: it follows no link.)
 """
 from __future__ import annotations
 
 import contextlib
-import io
 from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
-
-import numpy as np
 
 from kss747.errors import OutputError
 from sigma2 import outputs
 from sigma2.errors import SourceError
+
 
 @contextlib.contextmanager
 def _output_errors() -> Iterator[None]:
@@ -61,9 +60,3 @@ def write_file(path: str | Path, data: str | bytes) -> None:
     with _output_errors():
         outputs.write_output(str(path), data)
 
-
-def write_npz(path: str | Path, arrays: dict[str, np.ndarray]) -> None:
-    """Save ``arrays`` as a NumPy ``.npz`` archive to exactly ``path`` (no '.npz' added)."""
-    buffer = io.BytesIO()
-    np.savez(buffer, **arrays)
-    write_file(path, buffer.getvalue())

@@ -55,9 +55,9 @@ def scenario_csv(tmp_path):
     def write(name: str = "good.csv"):
         import numpy as np
 
-        from kss747 import scenarios
+        from kss747 import scenario_files, scenarios
         history = scenarios.rest(0.5)
-        columns = {k: history.si[k] for k in scenarios.REQUIRED_COLUMNS}
+        columns = {k: history.si[k] for k in scenario_files.REQUIRED_COLUMNS}
         np.savetxt(tmp_path / name, np.column_stack(list(columns.values())), delimiter=",",
                    header=",".join(columns), comments="")
         return tmp_path / name

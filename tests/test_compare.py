@@ -77,8 +77,9 @@ def test_a_wrong_constant_is_caught(k):
 
 
 def test_json_object():
-    """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", "cues"}}} with the
-    seven keys per variable; issue 22: the cue errors of the achieved cab motion and, prefixed
+    """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", ...}}} with the seven
+    keys per variable; issue 23 adds each scenario's "perceived_motion" block (of the achieved
+    cab motion, issue 22), issue 22 its "cue_errors": of the achieved cab motion and, prefixed
     cmd_, of the commanded one (sweep.cue_errors)."""
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
@@ -86,10 +87,13 @@ def test_json_object():
     doc = json.loads(r.output)
     assert set(doc) == {"ok", "scenarios"} and doc["ok"] is True
     groups = doc["scenarios"]["surge-step"]
-    assert set(groups) == {"outputs", "states", "cues"}
-    cues = groups.pop("cues")
-    assert set(cues) == {f"{p}{stem}_{kind}_{unit}" for p in ("", "cmd_")
-                         for stem, _, unit in sweep.CUES for kind in ("rms", "peak")}
+    assert set(groups) == {"outputs", "states", "perceived_motion", "cue_errors"}
+    perceived = groups.pop("perceived_motion")
+    assert set(perceived) == {"vestibular_set", "simulator_cues", "axes", "false_cues"}
+    assert perceived["simulator_cues"] == "achieved"
+    cue_errors = groups.pop("cue_errors")
+    assert set(cue_errors) == {f"{p}{stem}_{kind}_{unit}" for p in ("", "cmd_")
+                               for stem, _, unit in sweep.CUES for kind in ("rms", "peak")}
     assert set(groups["outputs"]) == set(ref.OUTPUTS)
     keys = {"max_lsb", "rms_lsb", "bound_lsb", "max_si", "unit", "within", "written_max_si"}
     for g in groups.values():
