@@ -6,8 +6,10 @@ time the simulator's perceived cue is above threshold (``perc_<axis>_above_s``) 
 false cues (``perc_<axis>_false_s``), and the number of false cues (``false_cues``).
 
 ``omct = { tests = [1, 7], frequencies = [1.0] }`` adds the emulated OMCT gain and phase of
-each test at each frequency (rad/s), measured on the run's image, so that its patched Table 2
-constants show in the cue criterion: ``omct<N>_gain_<w>``, ``omct<N>_phase_deg_<w>``. The
+each test at each frequency (rad/s) of the cab motion the pilot gets (the achieved one, as
+every cue measure of a flight: ``kss747.cues.flight_cab``), measured on the run's image, so
+that its patched Table 2 constants show in the cue criterion: ``omct<N>_gain_<w>``,
+``omct<N>_phase_deg_<w>``. The
 run's input scalings belong to its scenario and do not apply to the OMCT motions.
 """
 from __future__ import annotations

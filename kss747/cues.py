@@ -9,12 +9,14 @@ as-written and as-programmed models have no base, so the emulator's side is its 
 
 ``Cues`` holds, per 50 ms frame, the specific force (m/s^2, body or cab axes, x forward, y
 right, z down; (0, 0, -g) at rest), the body angular rates p, q, r (rad/s) and the Euler
-angles psi, theta, phi (rad), and says how its rates were formed from sampled angles
-(``rate_kernel``), which a frequency-domain measure divides out.
+angles psi, theta, phi (rad), and says how its rates and its specific force were formed from
+sampled values (``rate_kernel``, ``force_kernel``: the frequency response relative to the
+value at the frame end), which a frequency-domain measure divides out.
 
 The achieved side: the specific force R^T (a - g) and the body rates R^T omega of the pose the
-base reaches (``kss747.achieved``; a is the centroid's mean acceleration over the frame, the
-rates are exact at the frame ends). The commanded side (``cab``): the specific force is
+base reaches (``kss747.achieved``; a is the centroid's mean acceleration over the frame, a
+backward difference of the velocity: ``backward_difference``; the rates are exact at the frame
+ends). The commanded side (``cab``): the specific force is
 ``harness.cab_specific_force`` (the
 program's inertial accelerations MXMDD, MYMDD, MZMDD minus gravity, rotated into cab axes by
 the simulator attitude MYAWSM, MPITCHSM, MROLLSM: ``Flight.cab_specific_force``); the rates are
@@ -48,6 +50,14 @@ def _exact(omega: np.ndarray) -> np.ndarray:
     return np.ones_like(np.asarray(omega, float))
 
 
+def backward_difference(omega: np.ndarray) -> np.ndarray:
+    """The frequency response of a backward difference over frames, (x[n] - x[n-1]) / T (the
+    mean of the derivative over the frame), relative to the true derivative at frame n:
+    (1 - exp(-jwT)) / (jwT) = exp(-jwT/2) sinc(wT/2) (0.97 and -22.7 deg at 15.85 rad/s)."""
+    wt = np.asarray(omega, float) * FRAME_S
+    return np.exp(-0.5j * wt) * np.sinc(wt / (2 * np.pi))
+
+
 def central_difference(omega: np.ndarray) -> np.ndarray:
     """The frequency response of a central difference over frames, (x[n+1] - x[n-1]) / 2T,
     relative to the true derivative: sin(wT) / (wT) (0.90 at 15.85 rad/s)."""
@@ -64,6 +74,7 @@ class Cues:
     attitude: np.ndarray                # (F, 3) rad: psi, theta, phi
     source: str                         # "aircraft", "commanded" or "achieved"
     rate_kernel: Callable[[np.ndarray], np.ndarray] = _exact
+    force_kernel: Callable[[np.ndarray], np.ndarray] = _exact
 
     @property
     def frames(self) -> int:
@@ -100,9 +111,11 @@ def cab(si: Mapping[str, np.ndarray]) -> Cues:
 
 def achieved(flight) -> Cues:
     """The cab's cues of the motion the base achieves (``Flight.achieved``): its specific force
-    and body rates, its attitude; the rates are exact at the frame ends (no rate kernel)."""
+    (the frame's mean: ``backward_difference``) and body rates (exact at the frame ends), its
+    attitude."""
     a = flight.achieved
-    return Cues(a.specific_force, a.rates, a.poses[:, 3:6], SOURCE_ACHIEVED)
+    return Cues(a.specific_force, a.rates, a.poses[:, 3:6], SOURCE_ACHIEVED,
+                force_kernel=backward_difference)
 
 
 def flight_cab(flight) -> Cues:

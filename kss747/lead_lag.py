@@ -51,6 +51,31 @@ def hold_and_lag(act: base.Actuator | None = None) -> tuple[np.ndarray, np.ndarr
     return np.ravel(num), np.asarray(den)
 
 
+def cab_response(omega, kind: str, act: base.Actuator | None = None) -> np.ndarray:
+    """The achieved cab motion over the commanded one at ``omega`` (rad/s) in linear operation,
+    as the OMCT measures them (``kss747.omct``'s "achieved" over "emulated"): the lead L(z) on
+    x_m (backward differences, as the program forms them), the lag held at 20 Hz and its rate at
+    the frame ends, V(z) (``hold_and_lag``'s state-space form). ``kind`` "rate": V L / (jw), the
+    commanded rate being x_m's (its central difference divided out); "force": V L / (jw b^2),
+    b = ``cues.backward_difference`` (the achieved specific force is a frame's mean acceleration,
+    b divided out; the commanded one the program's acceleration word, D^2 x_m; a tilt's gravity
+    term, which the position carries, is left out)."""
+    from kss747.cues import backward_difference
+    if kind not in ("rate", "force"):
+        raise ValueError(f"kind must be 'rate' or 'force', got {kind!r}")
+    act = act or base.actuator()
+    lead_a, lead_b = base.lead_constants()
+    lag = (np.array([[0.0, 1.0], [-1 / act.a, -act.b / act.a]]), np.array([[0.0], [1 / act.a]]),
+           np.eye(2), np.zeros((2, 1)))
+    phi, gamma, *_ = signal.cont2discrete(lag, FRAME_S, method="zoh")
+    w = np.atleast_1d(np.asarray(omega, float))
+    z = np.exp(1j * w * FRAME_S)
+    rate = np.array([np.linalg.solve(zk * np.eye(2) - phi, gamma)[1, 0] for zk in z])
+    d = (1 - 1 / z) / FRAME_S
+    h = rate * (1 + lead_b * d + lead_a * d * d) / (1j * w)
+    return h if kind == "rate" else h / backward_difference(w) ** 2
+
+
 def gains(act: base.Actuator | None = None, points: int = 20_000) -> tuple[float, float]:
     """(sup|F| s^2, sup|G|) over the unit circle (the module docstring): G of the base ``act``
     (default ``base.actuator()``), L of the program's lead constants (``base.lead_constants``)."""

@@ -1,4 +1,5 @@
-"""The Objective Motion Cueing Test (OMCT) of the 1975 program, emulated and in both float models.
+"""The Objective Motion Cueing Test (OMCT) of the 1975 program: emulated (the commanded cab
+motion and the one the base achieves) and in both float models.
 
 The test (ICAO 9625 ed. 3, Amendment 3, Attachment F "Frequency-Domain Motion Cueing System
 Performance Test", kept in ed. 4; Hosman and Advani, "Design and evaluation of the objective
@@ -21,7 +22,9 @@ the test at other amplitudes.
 Gain and phase come from a least-squares fit over the whole periods of the window after the
 transient (``fit``), of the aircraft's input cue and of the cab's output cue on the same frame
 times. Rates formed by central differences are divided by that difference's response
-(``cues.central_difference``: 0.90 at 15.85 rad/s), so the rate response is the attitude's.
+(``cues.central_difference``: 0.90 at 15.85 rad/s), so the rate response is the attitude's;
+the achieved specific force, a frame's mean, by a backward difference's
+(``cues.backward_difference``), so it is the specific force at the frame end.
 At 15.85 rad/s a period is 7.9 frames of the 20 Hz program (Nyquist 62.8 rad/s): the response
 is that of the sampled program, at the frame ends.
 """
@@ -39,7 +42,9 @@ from kss747.frame import FRAME_S
 
 FREQUENCIES = tuple(float(0.1 * 10 ** (k / 5)) for k in range(12))
 """rad/s: the standard's twelve test frequencies, 0.100 .. 15.849."""
-MODELS = ("emulated", "as_programmed", "as_written")
+MODELS = ("emulated", "achieved", "as_programmed", "as_written")
+"""The emulator's commanded cab motion, the motion the base achieves of it (``cues.flight_cab``),
+the two float models (commanded: they have no base)."""
 DEG = math.pi / 180
 
 
@@ -116,21 +121,20 @@ def fit(y: np.ndarray, t: np.ndarray, omega: float) -> tuple[complex, float]:
 
 
 def _cue(c, kind: str, i: int) -> tuple[np.ndarray, object]:
-    """A cue column and the frequency response of how it was formed (rates: ``rate_kernel``)."""
+    """A cue column and the frequency response of how it was formed (``rate_kernel``,
+    ``force_kernel``)."""
     if kind == "rate":
         return c.rates[:, i], c.rate_kernel
-    return c.specific_force[:, i], None
+    return c.specific_force[:, i], c.force_kernel
 
 
 def phasor(c, kind: str, i: int, p: omct_runs.Plan) -> tuple[complex, float]:
-    """The fitted phasor of one cue of one run over its window (rates: kernel divided out)."""
+    """The fitted phasor of one cue of one run over its window (its kernel divided out)."""
     y, kernel = _cue(c, kind, i)
     t = np.arange(len(y)) * FRAME_S
     w = slice(p.window_start, p.window_stop)
     y_hat, resid = fit(y[w], t[w], p.omega)
-    if kernel is not None:
-        y_hat = y_hat / complex(kernel(np.array([p.omega]))[0])
-    return y_hat, resid
+    return y_hat / complex(kernel(np.array([p.omega]))[0]), resid
 
 
 @dataclass(frozen=True)
@@ -173,7 +177,7 @@ def check_tests(tests) -> list[int]:
 def run(tests=tuple(TESTS), scale: float = 1.0, frequencies=FREQUENCIES,
         models=MODELS) -> Result:
     """Fly the motions the ``tests`` need at every frequency on the ``models`` (default all
-    three) and measure each test's response. ``scale`` multiplies every amplitude (> 0, at most
+    four) and measure each test's response. ``scale`` multiplies every amplitude (> 0, at most
     2: the 5 deg and 1 m/s^2 amplitudes stay inside the program's ranges up to there)."""
     numbers = check_tests(tests)
     unknown = [m for m in models if m not in MODELS]
@@ -211,10 +215,11 @@ def phase_deg(h: complex) -> float:
 
 
 def emulated_response(number: int, omega: float, image=None, scale: float = 1.0) -> complex:
-    """One test's emulated response at one frequency (rad/s) on ``image`` (default the
-    program as assembled; a sweep's patched image shows its constants in the criterion)."""
+    """One test's response at one frequency (rad/s) of the emulated program on ``image``
+    (default the program as assembled; a sweep's patched image shows its constants in the
+    criterion), of the cab motion the pilot gets (``cues.flight_cab``: the achieved one)."""
     (n,) = check_tests([number])
     test = TESTS[n]
     p = omct_runs.plan(test.motion, float(omega), amplitude(test.motion, omega, scale))
-    air, cab, _ = omct_runs.emulated(omct_runs.scenario(p), p, image)
+    air, _, cab, _ = omct_runs.emulated(omct_runs.scenario(p), p, image)
     return phasor(cab, *test.output, p)[0] / phasor(air, *test.input, p)[0]

@@ -79,7 +79,8 @@ def fidelity(result: Result) -> dict:
 
 def as_json(result: Result) -> dict:
     """``{"tests": {"<n>": {"name", "input", "output", "frequencies_rad_s", "emulated":
-    {"gain", "phase_deg"}, "as_programmed": {...}, "as_written": {...}, ...}}, ...}``."""
+    {"gain", "phase_deg"}, "achieved": {...}, "as_programmed": {...}, "as_written": {...},
+    ...}}, ...}``."""
     tests = {}
     w = np.array(result.frequencies)
     for n, per in result.responses.items():
@@ -162,7 +163,7 @@ def plot_paths(directory: str, tests) -> dict[int, str]:
 
 
 def plot(result: Result, paths: dict[int, str], write=None) -> None:
-    """A Bode plot per test (``kss747.plots.plot_bode``): the three models, the analytic
+    """A Bode plot per test (``kss747.plots.plot_bode``): the four models, the analytic
     as-written response at 20 Hz and the report's continuous transfer functions; each file
     by ``write(path, data)`` if given (a command's ``OutputSet.write``)."""
     from kss747 import plots

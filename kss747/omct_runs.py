@@ -11,7 +11,8 @@ moves so that the point does not); a translation moves point and c.g. together. 
 becomes the program's inputs by ``scenarios.derive_frames`` exactly as every kinematic
 scenario does, and ``harness.fly`` / ``encode`` turn it into the input words.
 
-The models: the emulator (``harness.fly`` of each motion), the as-programmed model
+The models: the emulator (``harness.fly`` of each motion: its commanded cab motion, and the
+achieved one, what MOTOUT and the base make of it), the as-programmed model
 (``kss747.reference``, every motion at once as numpy lanes of one frame loop, on the same
 input words) and the as-written model (``kss747.washout``, on the motion's exact SI inputs: the
 report's equations, free of the program's scaling). Each gives the cab's cues through
@@ -136,12 +137,15 @@ def scenario(p: Plan) -> S.Scenario:
 
 
 # ------------------------------------------------------------------------------- the models
-def emulated(sc: S.Scenario, p: Plan, image=None) -> tuple[cues.Cues, cues.Cues, np.ndarray]:
-    """(aircraft cues, cab cues, input words uint16[F, n]) of the emulator's flight on
-    ``image`` (default ``harness.build_image()``): the commanded cab motion (``cues.cab``), as
-    the as-written and as-programmed models give it (they have no base)."""
+def emulated(sc: S.Scenario, p: Plan, image=None) -> tuple[cues.Cues, cues.Cues, cues.Cues,
+                                                          np.ndarray]:
+    """(aircraft cues, commanded cab cues, achieved cab cues, input words uint16[F, n]) of the
+    emulator's flight on ``image`` (default ``harness.build_image()``): the commanded cab
+    motion (``cues.cab``, as the as-written and as-programmed models give it: they have no
+    base) and the motion the base makes of MOTOUT's words (``cues.flight_cab``)."""
     flight = harness.fly(sc, p.seconds, image=image)
-    return cues.aircraft(flight.history), cues.cab(flight.si), flight.input_words[1]
+    return (cues.aircraft(flight.history), cues.cab(flight.si), cues.flight_cab(flight),
+            flight.input_words[1])
 
 
 def written(sc: S.Scenario, p: Plan) -> cues.Cues:
@@ -188,19 +192,22 @@ class Runs:
 
     plans: tuple[Plan, ...]
     aircraft: tuple[cues.Cues, ...]
-    models: Mapping[str, tuple[cues.Cues, ...]]     # "emulated", "as_programmed", "as_written"
+    models: Mapping[str, tuple[cues.Cues, ...]]     # "emulated", "achieved", "as_programmed",
+    #                                                 "as_written"
 
 
-def fly_all(plans: list[Plan], models=("emulated", "as_programmed", "as_written")) -> Runs:
+def fly_all(plans: list[Plan], models=("emulated", "achieved", "as_programmed",
+                                       "as_written")) -> Runs:
     """The ``models`` on every plan (the aircraft's cues come from the motion itself)."""
     scs = [scenario(p) for p in plans]
     out: dict[str, tuple[cues.Cues, ...]] = {}
-    if "emulated" in models or "as_programmed" in models:
+    if {"emulated", "achieved", "as_programmed"} & set(models):
         em = [emulated(sc, p) for sc, p in zip(scs, plans)]
-        if "emulated" in models:
-            out["emulated"] = tuple(e[1] for e in em)
+        for i, model in ((1, "emulated"), (2, "achieved")):
+            if model in models:
+                out[model] = tuple(e[i] for e in em)
         if "as_programmed" in models:
-            out["as_programmed"] = tuple(programmed([e[2] for e in em]))
+            out["as_programmed"] = tuple(programmed([e[3] for e in em]))
     if "as_written" in models:
         out["as_written"] = tuple(written(sc, p) for sc, p in zip(scs, plans))
     air = tuple(cues.aircraft(sc.history(p.seconds)) for sc, p in zip(scs, plans))

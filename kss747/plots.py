@@ -291,6 +291,7 @@ def plot_compare(path: str | Path, t: np.ndarray, panels: list[ComparePanel], ti
 # ------------------------------------------------------------------ the OMCT
 
 BODE_STYLES = {"emulated": ("tab:red", "-", "o", "emulated (1975 program on sigma2)"),
+               "achieved": ("tab:orange", "-", "D", "achieved (MOTOUT and the base)"),
                "as_programmed": ("tab:blue", "--", "s", "as-programmed (float)"),
                "as_written": ("0.45", "-", "^", "as-written (report)"),
                "prediction": ("k", ":", None, "as-written, analytic (20 Hz)"),

@@ -108,15 +108,21 @@ def test_the_cab_feels_the_surge_onset():
     assert np.abs(achieved[80:] - commanded[80:]).max() < 0.3
 
 
+COMMANDS_OUTSIDE = ("touchdown", "liftoff", "return-to-ground")
+"""The named scenarios whose commanded legs (float transform) leave the stroke."""
+
+
 @pytest.mark.parametrize("name", catalog.names())
 def test_no_achieved_leg_leaves_its_stroke(name):
     """Issue 22, done when: in every named scenario, flown or kinematic, every achieved leg
-    stays within the stroke without touching an end stop."""
+    stays within the stroke without touching an end stop, also where the float transform of
+    the commands leaves it (touchdown above the stroke, liftoff and return-to-ground below)."""
     f = harness.fly(name, 60.0)
     legs = f.achieved.legs
     assert legs.min() > G.leg_min and legs.max() < G.leg_max
     assert not f.achieved.limits["end stop"].any()
-    assert f.legs.max() > G.leg_max or name not in ("turbulence", "touchdown")   # commands do
+    outside = f.legs.min() < G.leg_min or f.legs.max() > G.leg_max
+    assert outside == (name in COMMANDS_OUTSIDE)
 
 
 @pytest.mark.parametrize("call", [

@@ -43,7 +43,9 @@ def test_every_named_scenario_is_within_the_bound(name, looky):
 
 
 def test_the_limits_act_in_the_flights_that_leave_the_stroke(looky):
-    f = harness.fly("turbulence", 60.0)
+    """liftoff: the commanded legs leave the stroke below; where MOTOUT limits (over 100
+    frames), the limited words are compared and within their bound."""
+    f = harness.fly("liftoff", 60.0)
     block = np.stack([f.words[s] for s in V.MOTION_BLOCK], axis=1)
     acc = A.measure(block, words(f, motout.LEGS), words(f, motout.RAW_LEGS), looky_lsb=looky)
     assert acc.limited_frames.any(axis=1).sum() > 100 and acc.within

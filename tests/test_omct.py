@@ -1,5 +1,6 @@
 """The Objective Motion Cueing Test (kss747.omct): the fit, the cues it reads, the measured
-as-written response against its analytic prediction, and the command."""
+as-written response against its analytic prediction, the achieved response against section
+12's theory of the base, and the command."""
 from __future__ import annotations
 
 import json
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import cues, omct, omct_analytic
+from kss747 import cues, lead_lag, omct, omct_analytic
 from kss747.cli import main
 from kss747.frame import FRAME_S
 
@@ -111,6 +112,24 @@ def test_continuous_prediction_departs_at_high_frequency_only():
     assert 40 < lead < 50
 
 
+def test_achieved_omct_is_section_12s_theory_of_the_base():
+    """Issue 22 points 3-5 in the frequency domain: the cab motion the base makes of MOTOUT's
+    words, over the commanded one, is the lead L(z) and the held lag (lead_lag.cab_response)
+    within 1 % and 1 deg from 0.25 to 15.85 rad/s, in the pitch and roll rates and the surge
+    specific force: up to 1.20 times the commanded at 6.3 rad/s (the backward-difference lead
+    over the lag and the hold), 68 deg behind it at 15.85 rad/s in the rates."""
+    w = (0.251, 1.0, 3.981, 6.31, 15.849)
+    r = omct.run((1, 2, 4), frequencies=w, models=("emulated", "achieved"))
+    for n, kind in ((1, "rate"), (2, "rate"), (4, "force")):
+        ratio = r.responses[n]["achieved"].h / r.responses[n]["emulated"].h
+        d = ratio / lead_lag.cab_response(w, kind)
+        assert np.all(np.abs(np.abs(d) - 1) < 0.01), (n, np.abs(d))
+        assert np.all(np.abs(np.degrees(np.angle(d))) < 1.0), (n, np.degrees(np.angle(d)))
+    assert abs(lead_lag.cab_response(6.31, "rate")[0]) == pytest.approx(1.20, abs=0.01)
+    assert math.degrees(np.angle(lead_lag.cab_response(15.849, "rate")[0])) == pytest.approx(
+        -67.8, abs=0.5)
+
+
 @pytest.fixture(scope="module")
 def pitch_json():
     out = CliRunner().invoke(main, ["omct", "--test", "1", "--json"])
@@ -118,7 +137,7 @@ def pitch_json():
     return json.loads(out.output)
 
 
-def test_omct_json_holds_the_three_models_of_a_test(pitch_json):
+def test_omct_json_holds_the_four_models_of_a_test(pitch_json):
     t = pitch_json["tests"]["1"]
     assert t["name"] == "pitch" and t["input"] == "aircraft q (rad/s)"
     assert t["output"] == "cab q (rad/s)" and len(t["frequencies_rad_s"]) == 12
@@ -128,6 +147,8 @@ def test_omct_json_holds_the_three_models_of_a_test(pitch_json):
     assert np.all(np.abs(emu / prog - 1) < 0.01)     # the 5 deg pitch: quantisation < 1 %
     k = t["frequencies_rad_s"].index(1.0)
     assert 0.7 < t["emulated"]["gain"][k] < 0.9        # 6 s high-pass + tilt at 1 rad/s
+    assert abs(t["achieved"]["gain"][k] / t["emulated"]["gain"][k] - 1) < 0.01
+    assert t["achieved"]["gain"][-1] > 1.1 * t["emulated"]["gain"][-1]   # the lead's peak
 
 
 @pytest.mark.parametrize("args, status, message", [

@@ -15,8 +15,8 @@ def _spec(tmp_path, cues: str):
 
 def test_cue_columns_follow_a_patched_constant(tmp_path):
     """KX1, the x specific-force error gain, changes OMCT test 7 (pitch -> surge) at 1 rad/s
-    and not test 1 (the pitch rate, which it does not enter); the perceived columns are there
-    for every run."""
+    and not test 1 (the pitch rate, which it does not enter: the achieved rate moves by
+    MOTOUT's rounding alone, 1e-4 of it); the perceived columns are there for every run."""
     spec = sweep.load_spec(_spec(tmp_path, '[cues]\nperceived = true\n'
                                             'omct = { tests = [1, 7], frequencies = [1.0] }\n'))
     rows = [sweep.fly_run(r) for r in spec.runs]
@@ -25,7 +25,7 @@ def test_cue_columns_follow_a_patched_constant(tmp_path):
     for name in cue_columns.names(spec.cues):
         assert name in table.columns
     g1, g7 = table.column("omct1_gain_1"), table.column("omct7_gain_1")
-    assert g1[0] == pytest.approx(g1[1], rel=1e-9)
+    assert g1[0] == pytest.approx(g1[1], rel=1e-3)
     assert abs(g7[0] - g7[1]) > 0.1
     assert table.kind("false_cues") == "int" and table.column("false_cues")[0] >= 1
 
