@@ -10,8 +10,12 @@ from kss747 import base, catalog, compare, harness
 from kss747 import lead_lag as LL
 
 ACT = base.actuator()
-LINEAR = [n for n in catalog.names() if n not in ("rest", "turbulence")]
-"""rest: no motion; turbulence: 23 linear frames in 60 s (the limits act all the time)."""
+LINEAR = [n for n in catalog.names() if n != "rest"]
+"""Every named scenario with a motion (rest has none)."""
+ROUGH = ("turbulence",)
+"""Motion with power above 3 rad/s, where the lead over-compensates the held lag (up to 1.20
+times: ``lead_lag.cab_response``, tests/test_omct.py): the fitted gain is up to 1.015 and the
+delay without the lead terms up to 322.5 ms; the derived tolerance holds all the same."""
 
 
 @pytest.fixture(scope="module")
@@ -51,9 +55,11 @@ def test_the_achieved_motion_follows_the_uncompensated_one(name, looky):
             continue                                    # this axis hardly moves
         assert r.error <= r.tolerance, (axis, r)
         if r.signal >= (0.05 if axis in "xyz" else 0.01):       # a large motion
+            assert r.error < r.lag_error / 2, (axis, r)        # the lead does something
+            if name in ROUGH:
+                continue
             assert abs(r.gain - 1) < 0.01 and abs(r.delay - 0.025) <= 0.0075, (axis, r)
             assert abs(r.lag_delay - (ACT.b + 0.025)) <= 0.015, (axis, r)
-            assert r.error < r.lag_error / 2, (axis, r)        # the lead does something
 
 
 def test_a_base_the_lead_does_not_fit_fails_the_check(looky, monkeypatch):

@@ -1,10 +1,10 @@
-"""Benchmark: ``kss747 omct`` (issue 23: the ten tests on the three models under 30 s).
+"""Benchmark: ``kss747 omct`` (issue 23: the ten tests on the models under 30 s).
 
 Runs the whole command in a fresh process ``--repeats`` times (tables, JSON and the ten Bode
 plots, as a user would: imports, image, numba's cached code included) and prints the median
 wall and CPU time, with the load average before and after; then the parts of one in-process
-run (the test motions, the emulator's 72 flights, the as-programmed lanes, the as-written
-runs, the fits and the report).
+run (the test motions, the emulator's 72 flights with the achieved motion of each, the
+as-programmed lanes, the as-written runs, the fits and the report).
 
     python tools/bench/omct.py [--repeats 3]
 
@@ -50,9 +50,9 @@ def parts() -> None:
           f"{clock() - t:.2f} s CPU")
     t = clock()
     em = [omct_runs.emulated(sc, p) for sc, p in zip(scs, plans)]
-    print(f"  emulator flights: {clock() - t:.2f} s CPU")
+    print(f"  emulator flights and their achieved motion: {clock() - t:.2f} s CPU")
     t = clock()
-    omct_runs.programmed([e[2] for e in em])
+    omct_runs.programmed([e[3] for e in em])
     print(f"  as-programmed lanes ({max(p.frames for p in plans)} frames): {clock() - t:.2f} s")
     t = clock()
     for sc, p in zip(scs, plans):
