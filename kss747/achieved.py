@@ -53,6 +53,18 @@ class Achieved:
     rates: np.ndarray
     limits: Mapping[str, np.ndarray]
 
+    def columns(self) -> dict[str, tuple[str, np.ndarray]]:
+        """The saved columns (``harness.columns``), name -> (unit, float64[F]):
+        ``achieved_leg1``..6 (m), the pose ``achieved_x``..``achieved_phi`` (m, rad), the cab's
+        specific force ``achieved_fx``.. (m/s^2) and rates ``achieved_p``, ``_q``, ``_r``."""
+        out = {f"achieved_leg{i + 1}": ("m", self.legs[:, i]) for i in range(6)}
+        out |= {f"achieved_{axis}": ("rad" if i >= 3 else "m", self.poses[:, i])
+                for i, axis in enumerate(pf.AXES)}
+        out |= {f"achieved_f{axis}": ("m/s^2", self.specific_force[:, i])
+                for i, axis in enumerate("xyz")}
+        return out | {f"achieved_{axis}": ("rad/s", self.rates[:, i])
+                      for i, axis in enumerate("pqr")}
+
     def limited_frames(self) -> dict[str, np.ndarray]:
         """{limit: frame numbers where it acted on some leg}, for the limits that acted."""
         return {n: np.flatnonzero(m.any(axis=1)) for n, m in self.limits.items() if m.any()}

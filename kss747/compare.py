@@ -261,7 +261,7 @@ class Row:
 class ScenarioComparison:
     """Everything one scenario's comparison computed (rows by symbol, and the three runs);
     of a scenario with the aircraft's channels, the perceived motion and the cue errors of the
-    cab's achieved motion and, prefixed ``cmd_``, of the commanded one (``sweep.cue_errors``)."""
+    cab's achieved motion and, prefixed ``cmd_``, of the commanded one (``cues.cue_errors``)."""
 
     name: str
     t: np.ndarray
@@ -270,7 +270,7 @@ class ScenarioComparison:
     programmed: ref.Run                   # fraction units
     written: dict[str, np.ndarray]        # SI
     perceived: object = None              # kss747.perception.Assessment of the flight, or None
-    cue_errors: Mapping[str, float] = field(default_factory=dict)   # sweep.cue_errors
+    cue_errors: Mapping[str, float] = field(default_factory=dict)   # cues.cue_errors
 
     @property
     def ok(self) -> bool:
@@ -372,11 +372,10 @@ def compare_scenario(scenario, seconds: float) -> ScenarioComparison:
     except Sigma2Error as exc:
         raise CompareError(str(exc)) from None
     from kss747 import cues, perception
-    from kss747.sweep import cue_errors
     c = compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
                       emulator=emulator_words(flight.words))
     try:                                 # the cues, where the history has the aircraft's
-        return replace(c, perceived=perception.assess(flight), cue_errors=cue_errors(flight))
+        return replace(c, perceived=perception.assess(flight), cue_errors=cues.cue_errors(flight))
     except cues.CueError:
         return c
 
@@ -395,7 +394,7 @@ def compare_all(names, seconds: float = DEFAULT_SECONDS) -> dict[str, ScenarioCo
 def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
     """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...},
     "perceived_motion": {...} or None, "cue_errors": {...} or None}}}``
-    (``perception.Assessment.as_json``, ``sweep.cue_errors``)."""
+    (``perception.Assessment.as_json``, ``cues.cue_errors``)."""
     scenarios = {}
     for name, c in results.items():
         groups = {"outputs": {}, "states": {}}
@@ -424,18 +423,18 @@ def table(c: ScenarioComparison) -> str:
                      f"{r.bound_lsb:8.2f} {r.max_si:10.3g} {r.unit:<8} "
                      f"{_g(r.written_max_si):>12}  {mark}")
     if c.cue_errors:
-        from kss747.sweep import CUES
+        from kss747.cues import ERROR_COLUMNS
         lines += ["", "cue errors, |cab - aircraft| RMS / peak (specific force m/s^2, rates "
                   "rad/s):"]
         for prefix, what in (("", "achieved "), ("cmd_", "commanded")):
             lines.append(f"  {what} " + "  ".join(
                 f"{stem} {c.cue_errors[f'{prefix}{stem}_rms_{unit}']:.3g}/"
-                f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}" for stem, _, unit in CUES))
+                f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}"
+                for stem, unit in ERROR_COLUMNS))
     if c.perceived is not None:
         from kss747 import perception
         lines += ["", perception.table(c.perceived, c.name)]
     return "\n".join(lines)
-
 
 
 def worst(c: ScenarioComparison, count: int = 3) -> list[Row]:

@@ -1,7 +1,7 @@
 """The motion cues a pilot gets: the aircraft's at the pilot station, the simulator cab's.
 
-Every cue measure (``kss747.omct``, ``kss747.perception``, the sweep's cue columns) reads the
-two sides through this module. The simulator side of a flight (``flight_cab``) is the cab's
+Every cue measure (``kss747.omct``, ``kss747.perception``, the cue errors ``cue_errors`` of the
+sweep and of ``compare``) reads the two sides through this module. The simulator side of a flight (``flight_cab``) is the cab's
 achieved motion (``achieved``: the output program and base model of issue 22,
 ``Flight.achieved``); the commanded cab motion (``cab``) is kept beside it (the sweep's
 ``cmd_`` columns) and is what the reference models compare (``kss747.omct_runs``: the
@@ -141,6 +141,27 @@ def aircraft(history) -> Cues:
     return Cues(_columns(a, "fx_station", "fy_station", "fz_station"),
                 _columns(a, "p", "q", "r"),
                 _columns(a, "psi", "theta", "phi"), "aircraft")
+
+
+ERROR_COLUMNS = (("fx", "m_s2"), ("fy", "m_s2"), ("fz", "m_s2"),
+                 ("p", "rad_s"), ("q", "rad_s"), ("r", "rad_s"))
+"""(column stem, unit) of each cue ``cue_errors`` compares: specific force x, y, z, rates p, q,
+r (the sweep's and ``compare``'s columns ``<stem>_rms_<unit>``, ``<stem>_peak_<unit>``)."""
+
+
+def cue_errors(flight) -> dict[str, float]:
+    """RMS and peak |simulator - aircraft| of each cue of ``ERROR_COLUMNS`` over a flight: of the
+    cab's achieved motion (``flight_cab``) and, prefixed ``cmd_``, of the commanded one
+    (``cab``), against the aircraft's (``aircraft``: ``CueError`` for a history without them)."""
+    air = aircraft(flight.history)
+    reference = np.concatenate([air.specific_force, air.rates], axis=1)
+    out = {}
+    for prefix, c in (("", flight_cab(flight)), ("cmd_", cab(flight.si))):
+        d = np.concatenate([c.specific_force, c.rates], axis=1) - reference
+        for i, (stem, unit) in enumerate(ERROR_COLUMNS):
+            out[f"{prefix}{stem}_rms_{unit}"] = float(np.sqrt(np.mean(d[:, i] ** 2)))
+            out[f"{prefix}{stem}_peak_{unit}"] = float(np.max(np.abs(d[:, i])))
+    return out
 
 
 def _columns(table: Mapping[str, np.ndarray], *keys: str) -> np.ndarray:

@@ -450,9 +450,7 @@ def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
     """Every saved column, name -> (unit, float64[F]): ``t``; the scenario's inputs as
     ``in_<SYMBOL>`` (SI, before quantisation); the discretes (0/1); every output and state by
     symbol (SI, from the recorded words); the legs ``leg1``..``leg6`` (m, the float transform
-    of the commands); what the base achieves (``Flight.achieved``): ``achieved_leg1``..6 (m),
-    the pose ``achieved_x``..``achieved_phi``, the cab's specific force ``achieved_fx``..
-    (m/s^2) and rates ``achieved_p``, ``_q``, ``_r`` (rad/s)."""
+    of the commands); what the base achieves (``Achieved.columns``)."""
     checks.instance(flight, Flight, "flight")
     out = {"t": ("s", flight.t)}
     for s, x in flight.inputs_si.items():
@@ -463,16 +461,7 @@ def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
         out[s] = (V.variable(s).unit, flight.si[s])
     for i in range(6):
         out[f"leg{i + 1}"] = ("m", flight.legs[:, i])
-    a = flight.achieved
-    for i in range(6):
-        out[f"achieved_leg{i + 1}"] = ("m", a.legs[:, i])
-    for i, axis in enumerate(pf.AXES):
-        out[f"achieved_{axis}"] = ("rad" if i >= 3 else "m", a.poses[:, i])
-    for i, axis in enumerate("xyz"):
-        out[f"achieved_f{axis}"] = ("m/s^2", a.specific_force[:, i])
-    for i, axis in enumerate("pqr"):
-        out[f"achieved_{axis}"] = ("rad/s", a.rates[:, i])
-    return out
+    return out | flight.achieved.columns()
 
 
 def metadata(flight: Flight) -> dict:

@@ -12,16 +12,11 @@ Constants: a variant gives the value a symbol's ``DEC`` statement would hold, at
 statement's own binary scale (``DEC xBn`` is x * 2^(15+n), ``sigma2.asm.dec``); the word is
 assembled by the assembler's own ``dec_word`` and stored at the symbol's linked address.
 
-The simulator's cues (``cue_errors``, through ``kss747.cues``): those of the cab's achieved motion
-(``cues.flight_cab``: ``Flight.achieved``, the base driven by MOTOUT's words: its specific force
-and body rates) and, prefixed ``cmd_``, the commanded ones (``cues.cab``): the specific force
-``Flight.cab_specific_force`` (the program's inertial accelerations MXMDD, MYMDD, MZMDD minus
-gravity, rotated into cab axes by the simulator attitude MYAWSM, MPITCHSM, MROLLSM) and the body
-rate of that attitude,
-p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi) cos(theta),
-r = psi' cos(phi) cos(theta) - theta' sin(phi), with the Euler rates by central differences over
-the 50 ms frames (one-sided at the ends). Both are compared with the aircraft's specific force
-at the program's pilot station (``fx_station``..) and body rates (``p``, ``q``, ``r``).
+The simulator's cues (``kss747.cues.cue_errors``): RMS and peak |simulator - aircraft| of the
+cab's achieved motion (``cues.flight_cab``: the base driven by MOTOUT's words) and, prefixed
+``cmd_``, of the commanded one (``cues.cab``: the program's MXMDD.. and the body rates of its
+attitude), against the aircraft's at the program's pilot station (``fx_station``.., ``p q r``);
+``kss747.cues`` says how each is formed.
 """
 from __future__ import annotations
 
@@ -49,11 +44,12 @@ try:
 except ImportError:                     # Python 3.10: the same parser as the tomli package
     import tomli as tomllib
 
-from kss747 import catalog, checks, cue_columns, cues, outputs
+from kss747 import catalog, checks, cue_columns, outputs
 from kss747 import platform as pf
 from kss747.aircraft import turbulence
 from kss747.errors import Kss747Error, OutputError
 from kss747.frame import FRAME_S
+from kss747.cues import ERROR_COLUMNS, cue_errors
 from kss747.cues import body_rates  # noqa: F401  (sweep.body_rates, as before)
 from kss747.harness import KssImage, build_image, fly, source_files
 from kss747.scenarios import Scenario, ScenarioError, check_seconds
@@ -388,12 +384,6 @@ def load_spec(path: str | os.PathLike) -> Spec:
 COMMANDS = (("MXC", "m"), ("MYC", "m"), ("MZC", "m"),
             ("MYAWC", "rad"), ("MPITCHC", "rad"), ("MROLLC", "rad"))
 """The six motion commands (Appendix A) and their SI units."""
-CUES = (("fx", "fx_station", "m_s2"), ("fy", "fy_station", "m_s2"),
-        ("fz", "fz_station", "m_s2"),
-        ("p", "p", "rad_s"), ("q", "q", "rad_s"), ("r", "r", "rad_s"))
-"""(column stem, aircraft history key, unit) of each compared cue."""
-
-
 def scaled_history(history, scales: Mapping[str, float]):
     """A History whose input signals are multiplied by their factor (group or symbol)."""
     factor = {s: f for target, f in scales.items() for s in INPUT_GROUPS.get(target, (target,))}
@@ -414,22 +404,6 @@ def scenario_of(run: Run):
     scales = dict(run.scales)
     return Scenario(base.name, base.description, lambda seconds: scaled_history(
         _history(run.scenario, run.params, seconds), scales), base.kind)
-
-
-def cue_errors(flight) -> dict[str, float]:
-    """RMS and peak |simulator - aircraft| of each specific-force axis and body rate: of the
-    cab's achieved motion (``kss747.cues.flight_cab``), and prefixed ``cmd_`` of the commanded
-    one (``cues.cab``)."""
-    achieved, commanded = cues.flight_cab(flight), cues.cab(flight.si)
-    sims = [(prefix, np.concatenate([c.specific_force, c.rates], axis=1))
-            for prefix, c in (("", achieved), ("cmd_", commanded))]
-    out = {}
-    for prefix, sim in sims:
-        for i, (stem, key, unit) in enumerate(CUES):
-            d = sim[:, i] - np.asarray(flight.history.aircraft[key], float)
-            out[f"{prefix}{stem}_rms_{unit}"] = float(np.sqrt(np.mean(d * d)))
-            out[f"{prefix}{stem}_peak_{unit}"] = float(np.max(np.abs(d)))
-    return out
 
 
 def stroke_used(legs: np.ndarray, geometry) -> float:
@@ -481,7 +455,7 @@ METRIC_COLUMNS = (
     ["status", "error", "frames"] + [f"peak_{s}_{u}" for s, u in COMMANDS]
     + ["stroke_used_pct", "leg_min_m", "leg_max_m", "limit_violations", "frames_over_limit",
        "first_violation", "achieved_stroke_used_pct", "frames_limited"]
-    + [f"{prefix}{stem}_{kind}_{unit}" for prefix in ("", "cmd_") for stem, _, unit in CUES
+    + [f"{prefix}{stem}_{kind}_{unit}" for prefix in ("", "cmd_") for stem, unit in ERROR_COLUMNS
        for kind in ("rms", "peak")]
     + ["cpu_mean_us", "cpu_max_us"])
 """The metric columns of every row (after the run's parameters)."""

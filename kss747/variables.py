@@ -42,18 +42,15 @@ S_X, S_Z = 11.3952, 49.854
 
 # The word formats of the output program MOTOUT (ours; kss747.motout derives its constants).
 S_LEG = 1.0
-"""m: the actuator words MLEG1..6 / MLEGR1..6, B0 fractions of 1 m: the extension from the D/A
-zero LEGZERO (LSB 2**-15 m, 0.031 mm)."""
+"""m: actuator words MLEG1..6 / MLEGR1..6, the extension from the D/A zero LEGZERO (2**-15 m)."""
 S_JOINT = 2.0
 """m: the platform joint coordinates JQX/JQY/JQZ (platform frame), B0 fractions of 2 m."""
 S_LEGVEC = 4.0
 """m: the leg vector components DX/DY/DZ that are squared, B0 fractions of 4 m (2**-13 m)."""
-LEGVEC_BITS = 25
-"""The 32-bit leg vector sums (base joints JB..H/L, the translations PX..PZ) count 2**-25 m."""
-LEGSQ_BITS = 25
-"""S = DX**2 + DY**2 + DZ**2, 32 bits, counts 2**-25 m**2 (its Newton residuals 2**-27 m**2)."""
-LEGZERO_BITS = 13
-"""LEGZERO, the length the actuator words count from, is a word of 2**-13 m."""
+LEGVEC_BITS, LEGSQ_BITS, LEGZERO_BITS = 25, 25, 13
+"""Binary places: of the 32-bit leg vector sums (base joints JB..H/L, the translations PX..PZ;
+m), of S = DX**2 + DY**2 + DZ**2 (32 bits, m**2; its Newton residuals 2**-27 m**2), and of
+LEGZERO, the one-word length (m) the actuator words count from."""
 
 
 class InputRangeError(Kss747Error):
@@ -260,8 +257,7 @@ _TABLE = [
     _v("MPITCHC", "rad", 1.0, "output", "theta_c, pitch command"),
     _v("MROLLC", "rad", 1.0, "output", "phi_c, roll command (MRLLC in Part 3)"),
     _v("MZ", "m", S_Z, "output", "heave word of the motion output block: MZC + BUMPS"),
-    # ---- MOTOUT (ours, asm/reconstructed/MOTOUT.asm): the actuator words, extension from the
-    # D/A zero LEGZERO (mid-stroke), after and before the stroke and speed limits
+    # ---- MOTOUT (ours): the actuator words, after and before the stroke and speed limits
     *(_v(f"MLEG{i}", "m", S_LEG, "output", f"actuator {i} length command (D/A word): "
          "extension from LEGZERO, limited to the stroke and the leg speed") for i in range(1, 7)),
     *(_v(f"MLEGR{i}", "m", S_LEG, "state", f"actuator {i} length as transformed, before the "

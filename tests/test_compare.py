@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import catalog, compare, sweep
+from kss747 import catalog, compare, cues
 from kss747 import reference as ref
 from kss747.cli import main
 from kss747.harness import build_image
@@ -80,7 +80,7 @@ def test_json_object():
     """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", ...}}} with the seven
     keys per variable; issue 23 adds each scenario's "perceived_motion" block (of the achieved
     cab motion, issue 22), issue 22 its "cue_errors": of the achieved cab motion and, prefixed
-    cmd_, of the commanded one (sweep.cue_errors)."""
+    cmd_, of the commanded one (cues.cue_errors)."""
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
@@ -93,7 +93,7 @@ def test_json_object():
     assert perceived["simulator_cues"] == "achieved"
     cue_errors = groups.pop("cue_errors")
     assert set(cue_errors) == {f"{p}{stem}_{kind}_{unit}" for p in ("", "cmd_")
-                               for stem, _, unit in sweep.CUES for kind in ("rms", "peak")}
+                               for stem, unit in cues.ERROR_COLUMNS for kind in ("rms", "peak")}
     assert set(groups["outputs"]) == set(ref.OUTPUTS)
     keys = {"max_lsb", "rms_lsb", "bound_lsb", "max_si", "unit", "within", "written_max_si"}
     for g in groups.values():
