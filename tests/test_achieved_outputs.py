@@ -8,7 +8,8 @@ from click.testing import CliRunner
 
 from kss747 import harness, motout
 from kss747.cli import main
-from kss747.sweep import cue_errors, stroke_used
+from kss747.cues import cue_errors
+from kss747.sweep import stroke_used
 
 
 def fly(*args):
@@ -18,8 +19,8 @@ def fly(*args):
 
 
 def test_fly_reports_the_achieved_stroke_and_the_limiting():
-    """touchdown: the commands would drive a leg 164 % of the way to a stroke end; the base
-    achieves 80 %; MOTOUT's soft stop and leg speed acted, and the base's velocity limit."""
+    """touchdown: the commands would drive a leg 179 % of the way to a stroke end; the base
+    achieves 82 %; MOTOUT's soft stop and leg speed acted, and the base's velocity limit."""
     out = fly("--scenario", "touchdown")
     achieved = float(re.search(r"leg stroke used : achieved ([\d.]+) %", out).group(1))
     commanded = float(re.search(r"\n +commanded ([\d.]+) %", out).group(1))
@@ -52,10 +53,12 @@ def test_the_saved_flight_carries_the_achieved_motion(tmp_path):
 
 
 def test_the_cues_are_the_achieved_cab_motions_with_the_commanded_beside():
+    """The cue errors (the sweep's and compare's) of the achieved cab motion against the
+    aircraft at the program's pilot station, the commanded ones beside (cmd_)."""
     flight = harness.fly("aileron-step", 20.0)
     cues = cue_errors(flight)
-    d = flight.achieved.specific_force[:, 0] - flight.history.aircraft["fx_pilot"]
+    d = flight.achieved.specific_force[:, 0] - flight.history.aircraft["fx_station"]
     assert cues["fx_peak_m_s2"] == np.max(np.abs(d))
-    d = flight.cab_specific_force[:, 0] - flight.history.aircraft["fx_pilot"]
+    d = flight.cab_specific_force[:, 0] - flight.history.aircraft["fx_station"]
     assert cues["cmd_fx_peak_m_s2"] == np.max(np.abs(d))
     assert cues["p_peak_rad_s"] != cues["cmd_p_peak_rad_s"]
