@@ -1,11 +1,11 @@
 """The motion cues a pilot gets: the aircraft's at the pilot station, the simulator cab's.
 
 Every cue measure (``kss747.omct``, ``kss747.perception``, the cue errors ``cue_errors`` of the
-sweep and of ``compare``) reads the two sides through this module. The simulator side of a flight (``flight_cab``) is the cab's
-achieved motion (``achieved``: the output program and base model of issue 22,
-``Flight.achieved``); the commanded cab motion (``cab``) is kept beside it (the sweep's
-``cmd_`` columns) and is what the reference models compare (``kss747.omct_runs``: the
-as-written and as-programmed models have no base, so the emulator's side is its commands too).
+sweep and of ``compare``) reads the two sides through this module. The simulator side of a
+flight (``flight_cab``, the one rule) is the cab's achieved motion (``achieved``: the output
+program and base model of issue 22, ``Flight.achieved``); the commanded cab motion (``cab``) is
+kept beside it (the ``cmd_`` cue errors, the OMCT's "emulated") and is what the reference models
+have (the as-written and as-programmed models have no base).
 
 ``Cues`` holds, per 50 ms frame, the specific force (m/s^2, body or cab axes, x forward, y
 right, z down; (0, 0, -g) at rest), the body angular rates p, q, r (rad/s) and the Euler

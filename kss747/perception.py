@@ -9,9 +9,9 @@ taken to the 20 Hz frames by the bilinear transform (``scipy.signal``) and run f
 state of the first frame, so that 1 g at rest is perceived as 1 g from frame 0.
 
 Per scenario (``assess``): the perceived angular velocity and specific force of the aircraft
-(``kss747.cues.aircraft``: at the motion centroid) and of the simulator (``kss747.cues``: the
-cab motion the base achieves), their differences, the time each spends above the perception threshold
-(Telban and Cardullo's, after Reid and Nahon), and the false cues: intervals where the
+(``kss747.cues.aircraft``: at the program's pilot station) and of the simulator
+(``kss747.cues.flight_cab``: the cab motion the base achieves), their differences, the time each
+spends above the perception threshold (Telban and Cardullo's, after Reid and Nahon), and the false cues: intervals where the
 simulator's perceived cue is above threshold and of the opposite sign to the aircraft's.
 """
 from __future__ import annotations
@@ -142,7 +142,7 @@ class Assessment:
     aircraft: np.ndarray            # (F, 6) perceived, change from REST
     simulator: np.ndarray           # (F, 6) perceived, change from REST
     false: list[FalseCue]
-    source: str = cues.SOURCE_COMMANDED    # the simulator side's ``Cues.source``
+    source: str                     # the simulator side's ``Cues.source``
 
     def as_json(self) -> dict:
         th = thresholds()
