@@ -11,8 +11,9 @@ state of the first frame, so that 1 g at rest is perceived as 1 g from frame 0.
 Per scenario (``assess``): the perceived angular velocity and specific force of the aircraft
 (``kss747.cues.aircraft``: at the program's pilot station) and of the simulator
 (``kss747.cues.flight_cab``: the cab motion the base achieves), their differences, the time each
-spends above the perception threshold (Telban and Cardullo's, after Reid and Nahon), and the false cues: intervals where the
-simulator's perceived cue is above threshold and of the opposite sign to the aircraft's.
+spends above the perception threshold (Telban and Cardullo's, after Reid and Nahon), and the
+false cues: intervals where the simulator's perceived cue is above threshold and of the
+opposite sign to the aircraft's.
 """
 from __future__ import annotations
 
