@@ -423,14 +423,14 @@ def table(c: ScenarioComparison) -> str:
                      f"{r.bound_lsb:8.2f} {r.max_si:10.3g} {r.unit:<8} "
                      f"{_g(r.written_max_si):>12}  {mark}")
     if c.cue_errors:
-        from kss747.cues import ERROR_COLUMNS
+        from kss747.cues import CUES
         lines += ["", "cue errors, |cab - aircraft| RMS / peak (specific force m/s^2, rates "
                   "rad/s):"]
         for prefix, what in (("", "achieved "), ("cmd_", "commanded")):
             lines.append(f"  {what} " + "  ".join(
                 f"{stem} {c.cue_errors[f'{prefix}{stem}_rms_{unit}']:.3g}/"
                 f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}"
-                for stem, unit in ERROR_COLUMNS))
+                for stem, _, unit in CUES))
     if c.perceived is not None:
         from kss747 import perception
         lines += ["", perception.table(c.perceived, c.name)]

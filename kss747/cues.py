@@ -143,24 +143,31 @@ def aircraft(history) -> Cues:
                 _columns(a, "psi", "theta", "phi"), "aircraft")
 
 
-ERROR_COLUMNS = (("fx", "m_s2"), ("fy", "m_s2"), ("fz", "m_s2"),
-                 ("p", "rad_s"), ("q", "rad_s"), ("r", "rad_s"))
-"""(column stem, unit) of each cue ``cue_errors`` compares: specific force x, y, z, rates p, q,
-r (the sweep's and ``compare``'s columns ``<stem>_rms_<unit>``, ``<stem>_peak_<unit>``)."""
+CUES = (("fx", "fx_station", "m_s2"), ("fy", "fy_station", "m_s2"),
+        ("fz", "fz_station", "m_s2"),
+        ("p", "p", "rad_s"), ("q", "q", "rad_s"), ("r", "r", "rad_s"))
+"""(column stem, aircraft history key, unit) of each cue ``cue_errors`` compares, in the order
+of the cab's specific force x, y, z and rates p, q, r (the sweep's and ``compare``'s columns
+``<stem>_rms_<unit>``, ``<stem>_peak_<unit>``)."""
 
 
-def cue_errors(flight) -> dict[str, float]:
-    """RMS and peak |simulator - aircraft| of each cue of ``ERROR_COLUMNS`` over a flight: of the
-    cab's achieved motion (``flight_cab``) and, prefixed ``cmd_``, of the commanded one
-    (``cab``), against the aircraft's (``aircraft``: ``CueError`` for a history without them)."""
-    air = aircraft(flight.history)
-    reference = np.concatenate([air.specific_force, air.rates], axis=1)
-    out = {}
+def cue_errors(flight) -> dict[str, float | None]:
+    """RMS and peak |simulator - aircraft| of each cue of ``CUES`` over a flight: of the cab's
+    achieved motion (``flight_cab``) and, prefixed ``cmd_``, of the commanded one (``cab``),
+    against the aircraft's channel; None for a cue whose channel the flight's history does not
+    hold (a scenario file need not: README "The scenarios")."""
+    aircraft = flight.history.aircraft
+    out: dict[str, float | None] = {}
     for prefix, c in (("", flight_cab(flight)), ("cmd_", cab(flight.si))):
-        d = np.concatenate([c.specific_force, c.rates], axis=1) - reference
-        for i, (stem, unit) in enumerate(ERROR_COLUMNS):
-            out[f"{prefix}{stem}_rms_{unit}"] = float(np.sqrt(np.mean(d[:, i] ** 2)))
-            out[f"{prefix}{stem}_peak_{unit}"] = float(np.max(np.abs(d[:, i])))
+        sim = np.concatenate([c.specific_force, c.rates], axis=1)
+        for i, (stem, key, unit) in enumerate(CUES):
+            rms, peak = f"{prefix}{stem}_rms_{unit}", f"{prefix}{stem}_peak_{unit}"
+            if key not in aircraft:
+                out[rms] = out[peak] = None
+                continue
+            d = sim[:, i] - np.asarray(aircraft[key], float)
+            out[rms] = float(np.sqrt(np.mean(d * d)))
+            out[peak] = float(np.max(np.abs(d)))
     return out
 
 

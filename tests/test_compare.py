@@ -93,7 +93,7 @@ def test_json_object():
     assert perceived["simulator_cues"] == "achieved"
     cue_errors = groups.pop("cue_errors")
     assert set(cue_errors) == {f"{p}{stem}_{kind}_{unit}" for p in ("", "cmd_")
-                               for stem, unit in cues.ERROR_COLUMNS for kind in ("rms", "peak")}
+                               for stem, _, unit in cues.CUES for kind in ("rms", "peak")}
     assert set(groups["outputs"]) == set(ref.OUTPUTS)
     keys = {"max_lsb", "rms_lsb", "bound_lsb", "max_si", "unit", "within", "written_max_si"}
     for g in groups.values():
