@@ -28,7 +28,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from kss747 import checks, output_timing
+from kss747 import checks, output_timing, scenario_params
 from kss747.errors import TimingReportError
 from kss747.frame import FRAME_S
 from kss747.harness import Flight, build_image
@@ -247,6 +247,7 @@ class TimingReport:
     mnemonics: list[ClassRow]
     sensitivity: dict
     looky_calls: Mapping[str, int] = field(default_factory=dict)   # by caller, over the flight
+    params: Mapping[str, object] = field(default_factory=dict)   # the scenario's, if any
 
     @property
     def frames(self) -> int:
@@ -340,8 +341,9 @@ def from_flight(flight, model: TimingModel, quantisation: str = "floor") -> Timi
     image = build_image()
     calls = output_timing.looky_calls(flight.profile, flight.memory, image.sections,
                                       image.symbols)
-    return account(flight.scenario, flight.counts, flight.range_names, paths, flight.profile,
-                   flight.memory, model, quantisation, calls)
+    report = account(flight.scenario, flight.counts, flight.range_names, paths, flight.profile,
+                     flight.memory, model, quantisation, calls)
+    return replace(report, params=scenario_params.recorded(flight.meta))
 
 
 # ---------------------------------------------------------------- text
@@ -452,8 +454,9 @@ def _sensitivity_lines(report: TimingReport) -> list[str]:
 
 def format_text(report: TimingReport) -> str:
     """Both tables and the breakdowns, as ``kss747 timing`` prints them."""
-    head = [f"kss747 timing: scenario {report.scenario}, {report.frames} frames of "
-            f"{FRAME_MS:g} ms; {report.model.describe()}"]
+    scenario = scenario_params.titled(report.scenario, report.params)
+    head = [f"kss747 timing: scenario {scenario}, {report.frames} frames of {FRAME_MS:g} ms; "
+            f"{report.model.describe()}"]
     blocks = (head, _table3_lines(report), _table4_lines(report), _breakdown_lines(report),
               _sensitivity_lines(report))
     return "\n\n".join("\n".join(block) for block in blocks) + "\n"
@@ -471,7 +474,8 @@ def to_json(report: TimingReport, extra: Mapping[str, object] | None = None) -> 
     t3 = report.tables.table3
     split = output_timing.split(report, report.looky_calls)
     return {
-        "scenario": report.scenario, "frames": report.frames, "frame_ms": FRAME_MS,
+        "scenario": report.scenario, "params": dict(report.params), "frames": report.frames,
+        "frame_ms": FRAME_MS,
         **(extra or {}),
         "model": {**{name: getattr(report.model, name) for name in SENSITIVITY_PARAMETERS},
                   "describe": report.model.describe()},

@@ -80,12 +80,13 @@ def test_json_object():
     """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", ...}}} with the seven
     keys per variable; issue 23 adds each scenario's "perceived_motion" block (of the achieved
     cab motion, issue 22), issue 22 its "cue_errors": of the achieved cab motion and, prefixed
-    cmd_, of the commanded one (cues.cue_errors)."""
+    cmd_, of the commanded one (cues.cue_errors); issue 21.4 the scenarios' "params"."""
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.output)
-    assert set(doc) == {"ok", "scenarios"} and doc["ok"] is True
+    assert set(doc) == {"ok", "scenarios", "params"} and doc["ok"] is True
+    assert doc["params"] == {"surge-step": {}}                 # (issue 21.4: none to set)
     groups = doc["scenarios"]["surge-step"]
     assert set(groups) == {"outputs", "states", "perceived_motion", "cue_errors"}
     perceived = groups.pop("perceived_motion")
