@@ -35,9 +35,15 @@ def test_canals_pass_mid_frequencies_and_wash_out_sustained_rates(name):
 
 def test_rest_is_perceived_as_rest_from_the_first_frame():
     """1 g down at rest is perceived as 1 g from frame 0 (filters start in steady state): no
-    perceived change, no time above threshold, no false cue."""
-    a = perception.assess(harness.fly("rest", 10.0))
-    assert np.max(np.abs(a.aircraft)) < 1e-9 and np.max(np.abs(a.simulator)) < 1e-9
+    perceived change of the aircraft or of the commanded cab motion; the achieved cab moves by
+    MOTOUT's rest error (its words at rest are 1-2 LSB, 30-61 um, off the neutral words the
+    base starts from), a perceived change under 2 % of every threshold. No time above
+    threshold, no false cue."""
+    f = harness.fly("rest", 10.0)
+    a = perception.assess(f)
+    commanded = perception.perceive(cues.cab(f.si)) - perception.REST
+    assert np.max(np.abs(a.aircraft)) < 1e-9 and np.max(np.abs(commanded)) < 1e-9
+    assert np.all(np.max(np.abs(a.simulator), axis=0) < 0.02 * perception.thresholds())
     j = a.as_json()
     assert all(v["simulator_above_s"] == 0 for v in j["axes"].values()) and not a.false
 
@@ -73,14 +79,20 @@ def test_aileron_step_roll_entry_gives_a_false_lateral_cue():
         assert entry[0].peak < -perception.thresholds()[4] and entry[0].aircraft > 0
 
 
-def test_cues_are_the_cabs_commanded_motion():
-    """The simulator side is cues.flight_cab: Flight.cab_specific_force and the body rates of
-    MYAWSM, MPITCHSM, MROLLSM."""
+def test_cues_are_the_cabs_achieved_motion_commanded_beside():
+    """The simulator side is cues.flight_cab: the cab motion the base achieves (Flight.achieved,
+    issue 22 point 5); cues.cab is the commanded one, Flight.cab_specific_force and the body
+    rates of MYAWSM, MPITCHSM, MROLLSM. The assessment names its source."""
     f = harness.fly("aileron-step", 5.0)
     c = cues.flight_cab(f)
-    assert np.array_equal(c.specific_force, f.cab_specific_force)
-    assert c.source == cues.SOURCE_COMMANDED
+    assert c.source == cues.SOURCE_ACHIEVED
+    assert np.array_equal(c.specific_force, f.achieved.specific_force)
+    assert np.array_equal(c.rates, f.achieved.rates)
     assert c.specific_force[0] == pytest.approx([0, 0, -G], abs=1e-3)
+    m = cues.cab(f.si)
+    assert m.source == cues.SOURCE_COMMANDED
+    assert np.array_equal(m.specific_force, f.cab_specific_force)
+    assert perception.assess(f).as_json()["simulator_cues"] == cues.SOURCE_ACHIEVED
 
 
 def test_compare_json_lists_false_cues_per_scenario():

@@ -4,17 +4,13 @@
 patched by symbol, ``constants.patched_image``) and returns its row, or the row of its error: a
 failing run never stops the others.
 
-The simulator's cues (``cue_errors``, through ``kss747.cues.flight_cab``): the specific force
-is ``Flight.cab_specific_force`` (the program's inertial accelerations MXMDD, MYMDD, MZMDD minus
-gravity, rotated into cab axes by the simulator attitude MYAWSM, MPITCHSM, MROLLSM); the angular
-rate is the body rate of that attitude, p = phi' - psi' sin(theta),
-q = theta' cos(phi) + psi' sin(phi) cos(theta), r = psi' cos(phi) cos(theta) - theta' sin(phi),
-with the Euler rates by central differences over the 50 ms frames (one-sided at the ends). Both
-are compared with the aircraft's specific force at the program's pilot station
-(``fx_station``..) and body rates (``p``, ``q``, ``r``). The spec's ``[cues]`` columns are
-``kss747.cue_columns``. A scenario file
-need not hold those aircraft channels (README "The scenarios"): a cue whose channel the
-history lacks has no error columns (None, an empty cell).
+The simulator's cues (``kss747.cues.cue_errors``): RMS and peak |simulator - aircraft| of the
+cab's achieved motion (``cues.flight_cab``: the base driven by MOTOUT's words) and, prefixed
+``cmd_``, of the commanded one (``cues.cab``: the program's MXMDD.. and the body rates of its
+attitude), against the aircraft's at the program's pilot station (``fx_station``.., ``p q r``);
+``kss747.cues`` says how each is formed. The spec's ``[cues]`` columns are
+``kss747.cue_columns``. A scenario file need not hold those aircraft channels (README "The
+scenarios"): a cue whose channel the history lacks has no error columns (None, an empty cell).
 """
 from __future__ import annotations
 
@@ -24,9 +20,10 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from kss747 import catalog, cue_columns, cues
+from kss747 import catalog, cue_columns
 from kss747 import platform as pf
 from kss747.aircraft import turbulence
+from kss747.cues import cue_errors
 from kss747.harness import fly
 from kss747.scenarios import Scenario
 from kss747.sweep.constants import patched_image
@@ -35,10 +32,6 @@ from kss747.sweep.spec import INPUT_GROUPS, Run
 COMMANDS = (("MXC", "m"), ("MYC", "m"), ("MZC", "m"),
             ("MYAWC", "rad"), ("MPITCHC", "rad"), ("MROLLC", "rad"))
 """The six motion commands (Appendix A) and their SI units."""
-CUES = (("fx", "fx_station", "m_s2"), ("fy", "fy_station", "m_s2"),
-        ("fz", "fz_station", "m_s2"),
-        ("p", "p", "rad_s"), ("q", "q", "rad_s"), ("r", "r", "rad_s"))
-"""(column stem, aircraft history key, unit) of each compared cue."""
 
 
 def scaled_history(history, scales: Mapping[str, float]):
@@ -63,23 +56,6 @@ def scenario_of(run: Run):
         _history(run.scenario, run.params, seconds), scales), base.kind)
 
 
-def cue_errors(flight) -> dict[str, float | None]:
-    """RMS and peak |simulator - aircraft| of each specific-force axis and body rate; None for
-    a cue whose aircraft channel the flight's history does not hold."""
-    cab = cues.flight_cab(flight)
-    sim = np.concatenate([cab.specific_force, cab.rates], axis=1)
-    out: dict[str, float | None] = {}
-    for i, (stem, key, unit) in enumerate(CUES):
-        aircraft = flight.history.aircraft.get(key)
-        if aircraft is None:
-            out[f"{stem}_rms_{unit}"] = out[f"{stem}_peak_{unit}"] = None
-            continue
-        d = sim[:, i] - np.asarray(aircraft, float)
-        out[f"{stem}_rms_{unit}"] = float(np.sqrt(np.mean(d * d)))
-        out[f"{stem}_peak_{unit}"] = float(np.max(np.abs(d)))
-    return out
-
-
 def stroke_used(legs: np.ndarray, geometry) -> float:
     """Percent: the largest leg excursion from its neutral length toward the stroke end it
     approaches, over the distance from neutral to that end (100 = an end reached)."""
@@ -101,6 +77,8 @@ def metrics(flight) -> dict[str, Any]:
     row["limit_violations"] = len(violations)
     row["frames_over_limit"] = int(np.sum(flight.limits.status == "over"))
     row["first_violation"] = " ".join(violations[0].display().split()) if violations else ""
+    row["achieved_stroke_used_pct"] = stroke_used(flight.achieved.legs, flight.geometry)
+    row["frames_limited"] = int(sum(flight.achieved.limits.values()).any(axis=1).sum())
     row.update(cue_errors(flight))
     us = flight.frame_us()
     row["cpu_mean_us"] = float(np.mean(us))
