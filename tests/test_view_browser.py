@@ -9,7 +9,6 @@ when there is no chromium (or no playwright)."""
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
 
 import numpy as np
@@ -49,10 +48,14 @@ def flight(tmp_path_factory):
     return saved_flight(tmp_path_factory.mktemp("browser") / "aileron.npz")
 
 
-def open_page(browser, path: Path):
-    """The page ``path`` opened offline, with its console errors and requests recorded."""
+def open_page(browser, path: Path, fake_clock: bool = False):
+    """The page ``path`` opened offline, with its console errors and requests recorded; with
+    ``fake_clock`` its clock (timers, animation frames) moves only by ``page.clock.run_for``."""
     context = browser.new_context(offline=True, viewport={"width": 1400, "height": 900})
     page = context.new_page()
+    if fake_clock:
+        page.clock.install(time=0)
+        page.clock.pause_at(1000)
     page.errors, page.requests = [], []
     page.on("console", lambda m: m.type == "error" and page.errors.append(m.text))
     page.on("pageerror", lambda e: page.errors.append(str(e)))
@@ -109,19 +112,24 @@ def test_the_slider_shows_the_files_legs_at_three_times(browser, flight, tmp_pat
 
 
 def test_play_advances_and_pause_stops(browser, flight, tmp_path):
+    """Played on the page's own clock, faked: the frames follow the clock, whatever the
+    machine's speed, and a pause holds the frame however long the clock then runs."""
     out = tmp_path / "page.html"
     assert view(str(flight), "-o", str(out)).exit_code == 0
-    page = open_page(browser, out)
-    page.select_option("#speed", "100")
+    page = open_page(browser, out, fake_clock=True)
+    page.select_option("#speed", "10")
     page.click("#play")
-    deadline = time.monotonic() + HANG
-    while page.evaluate("kssView.frame()") < 50 and time.monotonic() < deadline:
-        time.sleep(0.05)
+    page.clock.run_for(500)          # 0.5 s at 10x = 5 s of flight = 100 frames, less up to
+    playing = page.evaluate("kssView.frame()")       # two animation frames (~17 ms each)
+    assert 93 <= playing <= 100 and page.evaluate("kssView.playing()"), playing
     page.click("#play")
     stopped = page.evaluate("kssView.frame()")
-    assert stopped >= 50 and not page.evaluate("kssView.playing()")
-    time.sleep(0.3)
+    assert not page.evaluate("kssView.playing()") and stopped == playing
+    page.clock.run_for(2000)
     assert page.evaluate("kssView.frame()") == stopped == state(page)["frame"]
+    page.click("#play")              # on again, to the end: it stops at the last frame
+    page.clock.run_for(5000)
+    assert page.evaluate("kssView.frame()") == 399 and not page.evaluate("kssView.playing()")
     episodes = page.locator("#episodes li")
     assert episodes.count() == 2
     episodes.nth(1).click()                              # the stop at 6 s: its first frame
