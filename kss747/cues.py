@@ -1,16 +1,23 @@
 """The motion cues a pilot gets: the aircraft's at the pilot station, the simulator cab's.
 
-Every cue measure (``kss747.omct``, ``kss747.perception``, the sweep's cue columns) reads the
-two sides through this module, so that one change can switch the simulator side from the
-commanded cab motion (today) to the achieved one (the output program and base model of issue
-22: ``Flight.achieved``).
+Every cue measure (``kss747.omct``, ``kss747.perception``, the cue errors ``cue_errors`` of the
+sweep and of ``compare``) reads the two sides through this module. The simulator side of a
+flight (``flight_cab``, the one rule) is the cab's achieved motion (``achieved``: the output
+program and base model of issue 22, ``Flight.achieved``); the commanded cab motion (``cab``) is
+kept beside it (the ``cmd_`` cue errors, the OMCT's "emulated") and is what the reference models
+have (the as-written and as-programmed models have no base).
 
 ``Cues`` holds, per 50 ms frame, the specific force (m/s^2, body or cab axes, x forward, y
 right, z down; (0, 0, -g) at rest), the body angular rates p, q, r (rad/s) and the Euler
-angles psi, theta, phi (rad), and says how its rates were formed from sampled angles
-(``rate_kernel``), which a frequency-domain measure divides out.
+angles psi, theta, phi (rad), and says how its rates and its specific force were formed from
+sampled values (``rate_kernel``, ``force_kernel``: the frequency response relative to the
+value at the frame end), which a frequency-domain measure divides out.
 
-The simulator side today (``cab``): the specific force is ``harness.cab_specific_force`` (the
+The achieved side: the specific force R^T (a - g) and the body rates R^T omega of the pose the
+base reaches (``kss747.achieved``; a is the centroid's mean acceleration over the frame, a
+backward difference of the velocity: ``backward_difference``; the rates are exact at the frame
+ends). The commanded side (``cab``): the specific force is
+``harness.cab_specific_force`` (the
 program's inertial accelerations MXMDD, MYMDD, MZMDD minus gravity, rotated into cab axes by
 the simulator attitude MYAWSM, MPITCHSM, MROLLSM: ``Flight.cab_specific_force``); the rates are
 the body rates of that attitude, p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi)
@@ -31,6 +38,8 @@ from kss747.frame import FRAME_S
 
 SOURCE_COMMANDED = "commanded"
 """``Cues.source`` of the simulator side built from the program's own words."""
+SOURCE_ACHIEVED = "achieved"
+"""``Cues.source`` of the simulator side the base achieves (``Flight.achieved``)."""
 
 
 class CueError(Kss747Error):
@@ -39,6 +48,14 @@ class CueError(Kss747Error):
 
 def _exact(omega: np.ndarray) -> np.ndarray:
     return np.ones_like(np.asarray(omega, float))
+
+
+def backward_difference(omega: np.ndarray) -> np.ndarray:
+    """The frequency response of a backward difference over frames, (x[n] - x[n-1]) / T (the
+    mean of the derivative over the frame), relative to the true derivative at frame n:
+    (1 - exp(-jwT)) / (jwT) = exp(-jwT/2) sinc(wT/2) (0.97 and -22.7 deg at 15.85 rad/s)."""
+    wt = np.asarray(omega, float) * FRAME_S
+    return np.exp(-0.5j * wt) * np.sinc(wt / (2 * np.pi))
 
 
 def central_difference(omega: np.ndarray) -> np.ndarray:
@@ -55,8 +72,9 @@ class Cues:
     specific_force: np.ndarray          # (F, 3) m/s^2
     rates: np.ndarray                   # (F, 3) rad/s: p, q, r
     attitude: np.ndarray                # (F, 3) rad: psi, theta, phi
-    source: str                         # "aircraft", "commanded" (later "achieved")
+    source: str                         # "aircraft", "commanded" or "achieved"
     rate_kernel: Callable[[np.ndarray], np.ndarray] = _exact
+    force_kernel: Callable[[np.ndarray], np.ndarray] = _exact
 
     @property
     def frames(self) -> int:
@@ -91,10 +109,19 @@ def cab(si: Mapping[str, np.ndarray]) -> Cues:
                 SOURCE_COMMANDED, central_difference)
 
 
+def achieved(flight) -> Cues:
+    """The cab's cues of the motion the base achieves (``Flight.achieved``): its specific force
+    (the frame's mean: ``backward_difference``) and body rates (exact at the frame ends), its
+    attitude."""
+    a = flight.achieved
+    return Cues(a.specific_force, a.rates, a.poses[:, 3:6], SOURCE_ACHIEVED,
+                force_kernel=backward_difference)
+
+
 def flight_cab(flight) -> Cues:
-    """The cab's cues of a ``harness.Flight``: the one place that chooses the commanded
-    motion; when ``Flight.achieved`` exists (issue 22) this is where it is taken instead."""
-    return cab(flight.si)
+    """The cab's cues of a ``harness.Flight``: the one place that chooses the simulator side,
+    the achieved motion (issue 22; ``cab(flight.si)`` is the commanded one)."""
+    return achieved(flight)
 
 
 AIRCRAFT_CUE_KEYS = ("fx_station", "fy_station", "fz_station", "p", "q", "r",
@@ -114,6 +141,34 @@ def aircraft(history) -> Cues:
     return Cues(_columns(a, "fx_station", "fy_station", "fz_station"),
                 _columns(a, "p", "q", "r"),
                 _columns(a, "psi", "theta", "phi"), "aircraft")
+
+
+CUES = (("fx", "fx_station", "m_s2"), ("fy", "fy_station", "m_s2"),
+        ("fz", "fz_station", "m_s2"),
+        ("p", "p", "rad_s"), ("q", "q", "rad_s"), ("r", "r", "rad_s"))
+"""(column stem, aircraft history key, unit) of each cue ``cue_errors`` compares, in the order
+of the cab's specific force x, y, z and rates p, q, r (the sweep's and ``compare``'s columns
+``<stem>_rms_<unit>``, ``<stem>_peak_<unit>``)."""
+
+
+def cue_errors(flight) -> dict[str, float | None]:
+    """RMS and peak |simulator - aircraft| of each cue of ``CUES`` over a flight: of the cab's
+    achieved motion (``flight_cab``) and, prefixed ``cmd_``, of the commanded one (``cab``),
+    against the aircraft's channel; None for a cue whose channel the flight's history does not
+    hold (a scenario file need not: README "The scenarios")."""
+    aircraft = flight.history.aircraft
+    out: dict[str, float | None] = {}
+    for prefix, c in (("", flight_cab(flight)), ("cmd_", cab(flight.si))):
+        sim = np.concatenate([c.specific_force, c.rates], axis=1)
+        for i, (stem, key, unit) in enumerate(CUES):
+            rms, peak = f"{prefix}{stem}_rms_{unit}", f"{prefix}{stem}_peak_{unit}"
+            if key not in aircraft:
+                out[rms] = out[peak] = None
+                continue
+            d = sim[:, i] - np.asarray(aircraft[key], float)
+            out[rms] = float(np.sqrt(np.mean(d * d)))
+            out[peak] = float(np.max(np.abs(d)))
+    return out
 
 
 def _columns(table: Mapping[str, np.ndarray], *keys: str) -> np.ndarray:

@@ -37,6 +37,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
+from kss747 import achieved as ach
 from kss747 import catalog, checks
 from kss747 import platform as pf
 from kss747 import variables as V
@@ -63,7 +64,7 @@ __all__ = ["ASM_DIR", "BUDGET_PER_FRAME", "CHUNK_FRAMES", "FAST_SECOND_FRAMES", 
 ASM_DIR = Path(__file__).resolve().parent / "asm"
 """The assembly sources shipped with the package (the repository's ``asm/``)."""
 PLACEMENTS = MappingProxyType({"MAINMN1": 0x2000, "MAINMN2": 0x2400, "LOOKY": 0x2800,
-                               "EXEC": 0x3000})
+                               "EXEC": 0x3000, "MOTOUT": 0x3100})
 """Load address of each CSECT: clear of the page-zero cells, the flight variables (0800-08FF),
 ACTFLG04 (0FE0) and the X-REF block (10A8-10D6)."""
 
@@ -168,7 +169,8 @@ def __getattr__(name: str) -> int:
 
 BUDGET_PER_FRAME = 20_000
 """Instructions one frame may take before the run stops with a typed error (a frame of the
-1975 programs takes 670 to 780)."""
+1975 programs takes 670 to 780; with the output program MOTOUT, 1,565 frozen to 2,343 in the
+named scenarios)."""
 CHUNK_FRAMES = 2_000
 """Frames per frame-runner call on the fast path when a progress callback is given."""
 REFERENCE_CHUNK_FRAMES = 100
@@ -207,6 +209,10 @@ class Flight:
                interpreter, then the translated code: ``sigma2.tiers``); ``memory``:
                uint16[65536] after the last frame
     geometry   the motion base the legs are computed for (``kss747.platform``)
+    actuator_legs (F, 6) m, the lengths MOTOUT's actuator words MLEG1..6 command (limited to
+               the stroke and the leg speed: ``kss747.motout``)
+    achieved   ``kss747.achieved.Achieved``: what the base makes of them (legs, poses, the cab's
+               specific force and rates, the frames where a limit acted)
     profile    None, or with ``fly(..., profile=True)`` int64[65536, N_COUNTS]: the same
                counters per instruction address, summed over the flight (``Machine.profile``)
     """
@@ -228,6 +234,8 @@ class Flight:
     interpreter: str
     memory: np.ndarray
     geometry: pf.Geometry
+    actuator_legs: np.ndarray
+    achieved: ach.Achieved
     profile: np.ndarray | None = None
 
     @property
@@ -430,13 +438,15 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
     poses = motion_poses(si)
     geometry = pf.default_geometry()
     limits = pf.check_limits(poses, geometry=geometry)   # its lengths are leg_lengths(poses)
+    actuator_legs, achieved = ach.of_words(out_words, image, geometry)
     return Flight(t=history.t, words=out_words, si=si, inputs_si=dict(history.si),
                   input_words=(input_at, words), discretes=dict(history.discretes),
                   legs=limits.lengths.copy(), limits=limits,
                   counts=run.counts, range_names=run.range_names, saturated=saturated,
                   scenario=sc.name, meta=dict(history.meta), history=history,
                   interpreter=_engine(machine, fast), memory=machine.mem.copy(),
-                  geometry=geometry, profile=machine.profile)
+                  geometry=geometry, actuator_legs=actuator_legs, achieved=achieved,
+                  profile=machine.profile)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -446,7 +456,8 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
 def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
     """Every saved column, name -> (unit, float64[F]): ``t``; the scenario's inputs as
     ``in_<SYMBOL>`` (SI, before quantisation); the discretes (0/1); every output and state by
-    symbol (SI, from the recorded words); the legs ``leg1``..``leg6`` (m)."""
+    symbol (SI, from the recorded words); the legs ``leg1``..``leg6`` (m, the float transform
+    of the commands); what the base achieves (``Achieved.columns``)."""
     checks.instance(flight, Flight, "flight")
     out = {"t": ("s", flight.t)}
     for s, x in flight.inputs_si.items():
@@ -457,7 +468,7 @@ def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
         out[s] = (V.variable(s).unit, flight.si[s])
     for i in range(6):
         out[f"leg{i + 1}"] = ("m", flight.legs[:, i])
-    return out
+    return out | flight.achieved.columns()
 
 
 def metadata(flight: Flight) -> dict:

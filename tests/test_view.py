@@ -27,8 +27,13 @@ def view(*args):
     return CliRunner().invoke(main, ["view", *args])
 
 
-def saved_flight(path, scenario="aileron-step", seconds=20.0):
+def saved_flight(path, scenario="aileron-step", seconds=20.0, achieved_motion=False):
+    """A flight as ``kss747 fly --out`` saves it; without ``achieved_motion`` its ``achieved_``
+    arrays left out (a file of ``fly`` before issue 22, or of another tool)."""
     path.write_bytes(harness.npz_bytes(harness.fly(scenario, seconds)))
+    if not achieved_motion:
+        a = arrays(path)
+        np.savez(path, **{n: x for n, x in a.items() if not n.startswith("achieved_")})
     return path
 
 
@@ -131,6 +136,16 @@ def test_achieved_motion_is_shown_beside_the_commanded(flight_file, tmp_path):
     assert [t["role"] for t in data["charts"][-1][0]["traces"]] == ["leg"] * 6 + ["achieved"] * 6
 
 
+def test_a_flown_file_shows_the_achieved_motion_of_its_flight(tmp_path):
+    """``kss747 fly --out`` saves the achieved motion (issue 22): the page shows it."""
+    path = saved_flight(tmp_path / "flown.npz", "aileron-step", 5.0, achieved_motion=True)
+    data = page_data(read_flight(str(path)), "flown.npz")
+    assert data["info"]["achieved"]
+    series = packing.unpack(data["series"])
+    poses = harness.fly("aileron-step", 5.0).achieved.poses
+    np.testing.assert_array_equal(series["achieved_theta"], poses[:, 4].astype(np.float32))
+
+
 def test_the_page_fetches_nothing(flight_file):
     text = page_html(read_flight(str(flight_file)))
     assert not re.search(r"(?:https?|ftp|wss?):", text, re.I)
@@ -146,8 +161,9 @@ def test_the_page_fetches_nothing(flight_file):
 
 
 def test_a_flight_hour_page_is_under_10_mb_and_keeps_every_frame(tmp_path):
-    """The noisiest named scenario (``turbulence``: moderate turbulence, JSBSim) for an hour."""
-    path = saved_flight(tmp_path / "hour.npz", "turbulence", 3600.0)
+    """The noisiest named scenario (``turbulence``: moderate turbulence, JSBSim) for an hour,
+    as ``kss747 fly --out`` saves it (with the achieved motion)."""
+    path = saved_flight(tmp_path / "hour.npz", "turbulence", 3600.0, achieved_motion=True)
     out = tmp_path / "hour.html"
     result = view(str(path), "-o", str(out))
     assert result.exit_code == 0, result.output
