@@ -1,16 +1,18 @@
 """The block translator: a run as native code, exactly as the interpreters run it.
 
-A 64K machine without a profile comes here once it has run ``tiers.TRANSLATE_AFTER``
+A 64K machine without a profile comes here once it has run ``machine.translate_after``
 instructions, from the frame runner and from ``Machine.run`` alike (``tiers.py``). The code
 reachable from the frame's start (or from P) is cut into basic blocks (``blocks.discover``),
-written out as LLVM IR (``codegen.generate``: a function per region of blocks) and compiled by
-LLVM (llvmlite, numba's own binding). Its object code is kept on disk under
-``cache_directory()``, named by the hash of the code, the translator's sources, llvmlite's
-version and the host CPU, so the next run of the same code loads it at once; the process runs
-that code, so the cache is used only as ``sigma2.files`` allows (a private directory, regular
-files of bounded size); it keeps at most ``cache_limit()`` bytes, the least recently used
-entries evicted first (``sigma2.cache_entries``). A compiled numba
-loop (``_fly``, the frame loop of ``fast._run``) calls those functions for runs of blocks and
+written out as LLVM IR (``codegen.generate``: a function per region of blocks), linked with
+the kernel library (``kernels.py``: ``semantics.execute`` compiled by numba) and compiled by
+LLVM (llvmlite, numba's own binding). Its object code, and the library's IR, are kept on disk
+under ``cache_directory()``, named by the hash of the code, the translator's and the kernels'
+sources, numba's and llvmlite's versions and the host CPU, so the next run of the same code
+loads it at once; the process runs that code, so the cache is used only as ``sigma2.files``
+allows (a private directory, regular files of bounded size); it keeps at most
+``cache_limit()`` bytes, the least recently used entries evicted first
+(``sigma2.cache_entries``). A compiled numba loop (``_fly``: a ``job.Job``, as ``fast.py``'s
+loop takes) calls those functions for runs of blocks and
 interprets everything else.
 
 Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
@@ -21,7 +23,7 @@ Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
   store into the running block leaves it right after the store;
 - a block runs only if it fits in the frame's budget and the call's slice; what does not (no
   block at P, a stale block, the budget's last instructions, an instruction handed back to
-  Python) runs one instruction at a time in ``fast._run``.
+  Python) runs one instruction at a time in the interpreter (``fast.py``).
 """
 from __future__ import annotations
 
@@ -31,17 +33,20 @@ import re
 import warnings
 from collections import OrderedDict
 from pathlib import Path
+from typing import Callable, NamedTuple
 
 import llvmlite
 import llvmlite.binding as llvm
+import numba
 import numpy as np
-from llvmlite import ir
 from numba import njit
 from numba.core import types
 from numba.extending import intrinsic
 
-from sigma2 import alu, blocks, cache_entries, codegen, fast, files, isa, state
+from sigma2 import blocks, cache_entries, codegen, fast, files, isa, jit, kernels, state
+from sigma2 import job as layout
 from sigma2.errors import CacheWarning, SettingError, SourceError
+from sigma2.job import BUDGET, EXECUTED, FRAME, START, STATUS_DONE, STATUS_SLICE, UNTIL
 from sigma2.state import N_COUNTERS, Counter, MachineState
 
 MEMORY = blocks.MEMORY
@@ -60,37 +65,30 @@ def cache_directory() -> Path:
 
 
 # ------------------------------------------------------------------ LLVM
-def _target_machine():
-    """A target machine for the host CPU: a new one each time, since an execution engine
-    takes ownership of its own (and disposes of it with itself)."""
-    llvm.initialize_native_target()
-    llvm.initialize_native_asmprinter()
-    return llvm.Target.from_default_triple().create_target_machine(
-        cpu=llvm.get_host_cpu_name(), features=llvm.get_host_cpu_features().flatten(),
-        opt=3, codemodel="jitdefault")
-
-
-SOURCES = tuple(Path(module.__file__) for module in (alu, blocks, codegen, fast, isa, state))
+SOURCES = tuple(Path(module.__file__)
+                for module in (blocks, codegen, kernels, state, *jit.KERNEL_MODULES))
 """The files whose contents decide the translation of a code (stamped into its cache key):
-alu.py's ``direct_base`` decides the static fields, state.py the counter columns."""
+the block cutting and the IR (``blocks.py``, ``codegen.py``), the kernels linked in
+(``kernels.py`` and the sources it compiles), the counter columns (``state.py``)."""
 
 
 def _stamp(key: bytes, tm) -> str:
-    """The disk-cache name of a translation: its inputs, the translator's sources, llvmlite's
-    version and the host CPU it is compiled for."""
+    """The disk-cache name of ``key``'s output: the translator's sources, numba's and
+    llvmlite's versions and the host CPU it is compiled for."""
     stamp = hashlib.sha256(key)
     for path in SOURCES:
         stamp.update(path.read_bytes())
-    for part in (llvmlite.__version__, llvm.get_host_cpu_name(),
+    for part in (numba.__version__, llvmlite.__version__, llvm.get_host_cpu_name(),
                  llvm.get_host_cpu_features().flatten(), tm.triple):
         stamp.update(part.encode())
     return stamp.hexdigest()[:32]
 
 
 KEPT_LIMIT = 64 << 20
-"""bytes: the largest translation-cache file read (the KSS code's is 35 KB)."""
-ENTRY = re.compile(r"blocks-[0-9a-f]{32}\.o")
-"""The names of the translation cache's entries (``_stamp``)."""
+"""bytes: the largest translation-cache file read (the KSS code's object code is 36 KB, the
+kernel library's IR 60 KB)."""
+ENTRY = re.compile(r"(blocks-[0-9a-f]{32}\.o|kernels-[0-9a-f]{32}\.ll)")
+"""The names of the translation cache's entries (``_stamp``): object code, kernel libraries."""
 LIMIT = 100_000_000
 """bytes: what the translation cache keeps unless ``$SIGMA2_TRANSLATE_LIMIT`` says otherwise
 (about 2,800 translations of the KSS code's size)."""
@@ -135,13 +133,13 @@ def _keep(directory: str, name: str, data: bytes) -> None:
         warnings.warn(str(exc), CacheWarning)
 
 
-def _object_code(key: bytes, ir_text, tm) -> bytes:
-    """The optimised object code of the IR ``ir_text()``: from the disk cache if an entry
-    there holds it whole (``files.read_cache_entry``: a regular file of this user's of at most
-    ``KEPT_LIMIT`` bytes; then its SHA-256 first; its use recorded), else compiled and put
-    there (``_keep``). An entry refused, or a cache that cannot be used, is a
-    ``CacheWarning``; the entry is compiled again and replaced."""
-    directory, name = _kept_directory(), f"blocks-{_stamp(key, tm)}.o"
+def _kept(name: str, build: Callable[[], bytes]) -> bytes:
+    """``build()``, kept in the translation cache as entry ``name``: from there if an entry
+    holds it whole (``files.read_cache_entry``: a regular file of this user's of at most
+    ``KEPT_LIMIT`` bytes; then its SHA-256 first; its use recorded), else built and put there
+    (``_keep``). An entry refused, or a cache that cannot be used, is a ``CacheWarning``; the
+    entry is built again and replaced."""
+    directory = _kept_directory()
     try:
         kept = (files.read_cache_entry(directory, name, KEPT_LIMIT, touch=True) if directory
                 else None)
@@ -154,15 +152,25 @@ def _object_code(key: bytes, ir_text, tm) -> bytes:
         kept = None
     if kept is not None:
         return kept[32:]
-    module = llvm.parse_assembly(ir_text())
-    module.triple, module.data_layout = tm.triple, str(tm.target_data)
-    module.verify()
-    builder = llvm.create_pass_builder(tm, llvm.create_pipeline_tuning_options(speed_level=2))
-    builder.getModulePassManager().run(module, builder)
-    code = tm.emit_object(module)
+    data = build()
     if directory:
-        _keep(directory, name, hashlib.sha256(code).digest() + code)
-    return code
+        _keep(directory, name, hashlib.sha256(data).digest() + data)
+    return data
+
+
+def _object_code(key: bytes, ir_text: Callable[[], str], tm) -> bytes:
+    """The optimised object code of the IR ``ir_text()`` with the kernel library linked in
+    (``kernels.py``; its IR kept in the cache too), kept in the cache by ``key``."""
+
+    def build() -> bytes:
+        module = llvm.parse_assembly(ir_text())
+        library = _kept(f"kernels-{_stamp(b'kernels', tm)}.ll",
+                        lambda: kernels.ir_text().encode())
+        kernels.link(module, library.decode())
+        kernels.optimise(module, tm)
+        return tm.emit_object(module)
+
+    return _kept(f"blocks-{_stamp(key, tm)}.o", build)
 
 
 def _load(code: bytes, n_functions: int, tm):
@@ -175,6 +183,19 @@ def _load(code: bytes, n_functions: int, tm):
 
 
 # ------------------------------------------------------------------ one translation
+class Tables(NamedTuple):
+    """A translation as the compiled driver (``_fly``) reads it."""
+
+    functions: np.ndarray     # int64[regions]: the address of each run_blocks_R
+    first: np.ndarray         # int64[blocks]: each block's first address
+    length: np.ndarray        # int64[blocks]: its length in words
+    offset: np.ndarray        # int64[blocks]: where its words start in ``words``
+    words: np.ndarray         # uint16[words]: the words the blocks were translated from
+    valid: np.ndarray         # int8[blocks]: 1 while the block's words hold them
+    block_at: np.ndarray      # int32[65536]: the block of each address, -1 for none
+    region_of: np.ndarray     # int32[65536]: the region of a block's first address, else -1
+
+
 class Translation:
     """The compiled blocks of one code and the tables that keep them exact."""
 
@@ -183,8 +204,9 @@ class Translation:
         self.blocks = runs
         ir_text = lambda: codegen.generate(code, runs, until, slot_of)  # noqa: E731
         regions = codegen.regions(runs)
-        self.engine, self.functions = _load(_object_code(key, ir_text, _target_machine()),
-                                            len(regions), _target_machine())
+        self.engine, self.functions = _load(
+            _object_code(key, ir_text, kernels.target_machine()), len(regions),
+            kernels.target_machine())
         self.region_of = np.full(MEMORY, -1, dtype=np.int32)
         for r, numbers in enumerate(regions):
             self.region_of[[runs[n][0] for n in numbers]] = r
@@ -198,6 +220,8 @@ class Translation:
         for number, block in enumerate(runs):
             self.block_at[block] = number
         self.valid = np.zeros(max(len(runs), 1), dtype=np.int8)
+        self.tables = Tables(self.functions, self.first, self.length, self.offset, self.words,
+                             self.valid, self.block_at, self.region_of)
 
     def holds(self, mem: np.ndarray, slot_of: np.ndarray) -> bool:
         """Memory still holds every word of the blocks, and the ranges place them alike."""
@@ -270,79 +294,78 @@ def _call_blocks(typingctx, address, state, mem, frame_counts, total, valid, blo
 
 
 @njit(cache=True)
-def _recheck(mem, first, length, offset, words, valid, b):
+def _recheck(mem, tables, b):
     """valid[b] := every word of block b still holds what it was translated from."""
     ok = 1
-    for i in range(length[b]):
-        if mem[first[b] + i] != words[offset[b] + i]:
+    for i in range(tables.length[b]):
+        if mem[tables.first[b] + i] != tables.words[tables.offset[b] + i]:
             ok = 0
             break
-    valid[b] = ok
+    tables.valid[b] = ok
 
 
 @njit(cache=True)
-def _recheck_all(mem, first, length, offset, words, valid):
-    for b in range(first.shape[0]):
-        _recheck(mem, first, length, offset, words, valid, b)
+def _recheck_all(mem, tables):
+    for b in range(tables.first.shape[0]):
+        _recheck(mem, tables, b)
 
 
 @njit(cache=True)
-def _stale(addresses, block_at, valid):
+def _stale(addresses, tables):
     """Mark the blocks holding these (just written) addresses stale."""
     for j in range(addresses.shape[0]):
-        b = block_at[addresses[j]]
+        b = tables.block_at[addresses[j]]
         if b >= 0:
-            valid[b] = 0
+            tables.valid[b] = 0
 
 
 _INTERPRET = fast.LOOPS[0]
-fast.KernelStampedLocator.register(__file__, fast, alu, isa, codegen)   # compiled into _fly
+jit.StampedLocator.register(__file__, fast, codegen, layout, state,   # compiled into _fly
+                            *jit.KERNEL_MODULES)
 
 
 @njit(cache=True)
-def _fly(functions, mem, regs, flags, counts, slot_of, frame_counts, input_addresses,
-         input_words, record_addresses, recorded, start, until, budget, frame, executed,
-         slice_size, cache, first, length, offset, words, valid, block_at, region_of,
-         kinds, cycles, br_inc, br_pred, sh_double, sh_left, sh_circular):
-    """``fast._run`` for a flight (arguments and result as there), through the compiled
-    ``functions`` (their addresses; the tables: ``Translation``): what they leave at a word
-    where no block starts, or at a block they refuse (stale, or past the limit), runs in the
-    interpreter, one instruction at a time."""
+def _fly(job, tables, slice_size):
+    """``fast.py``'s loop (a ``job.Job`` for ``slice_size`` instructions at most; its status)
+    through the compiled blocks (``tables``): runs of blocks from P while they fit; a frame's
+    start and end as the interpreter does them (``job.begin_frame`` / ``end_frame``); and one
+    instruction at a time in the interpreter where no block starts, or at a block they refuse
+    (stale, or past the limit)."""
+    mem, regs, flags, control = job.mem, job.regs, job.flags, job.control
+    inputs, block_at, region_of, valid = (job.input_addresses, tables.block_at,
+                                          tables.region_of, tables.valid)
+    until, budget = control[UNTIL], control[BUDGET]
     state = np.zeros(codegen.STATE_WORDS, dtype=np.int64)
     total = np.zeros(N_COUNTERS, dtype=np.int64)
-    stride = frame_counts.shape[1] * frame_counts.shape[2]
+    stride = job.frame_counts.shape[1] * job.frame_counts.shape[2]
     left = np.int64(slice_size)
-    status = fast.STATUS_DONE
-    _recheck_all(mem, first, length, offset, words, valid)
-    while frame < input_words.shape[0]:
+    status = STATUS_DONE
+    _recheck_all(mem, tables)
+    frame, executed = control[FRAME], control[EXECUTED]
+    while frame < job.input_words.shape[0]:
         if executed < 0:
-            for j in range(input_addresses.shape[0]):
-                mem[input_addresses[j]] = input_words[frame, j]
-            _stale(input_addresses, block_at, valid)
-            if start >= 0:
-                regs[isa.P] = start
+            regs[isa.P] = layout.begin_frame(job, frame, regs[isa.P])
+            _stale(inputs, tables)
             executed = 0
         elif executed > 0 and regs[isa.P] == until:
-            for j in range(record_addresses.shape[0]):
-                recorded[frame, j] = mem[record_addresses[j]]
-            frame += 1
-            executed = -1
+            layout.end_frame(job, frame)
+            frame, executed = frame + 1, -1
             continue
         if left <= 0:
-            status = fast.STATUS_SLICE
+            status = STATUS_SLICE
             break
         p = regs[isa.P]
         region = region_of[p]
         if region >= 0:                         # a block starts at P: run from there
             if valid[block_at[p]] == 0:
-                _recheck(mem, first, length, offset, words, valid, block_at[p])
+                _recheck(mem, tables, block_at[p])
             limit = executed + left if budget < 0 or budget - executed > left else budget
             for k in range(7):
                 state[k] = regs[ST_REGISTERS[k]]
             state[7], state[8] = flags[0], flags[1]
             state[ST_EXECUTED], state[ST_LIMIT], state[ST_ROW] = executed, limit, frame * stride
-            outcome = _call_blocks(functions[region], state, mem, frame_counts, total, valid,
-                                   block_at)
+            outcome = _call_blocks(tables.functions[region], state, mem, job.frame_counts,
+                                   total, valid, block_at)
             for k in range(7):
                 regs[ST_REGISTERS[k]] = state[k]
             flags[0], flags[1] = state[7], state[8]
@@ -353,43 +376,27 @@ def _fly(functions, mem, regs, flags, counts, slot_of, frame_counts, input_addre
                 continue
         # one instruction in the interpreter (which also ends the frame if P reaches until)
         op = mem[regs[isa.P]] >> 12
-        before = frame
-        status, frame, executed = _INTERPRET(
-            mem, regs, flags, counts, fast.NO_PROFILE, slot_of, frame_counts, True,
-            input_addresses, input_words, record_addresses, recorded, start, until, budget,
-            frame, executed, 1, cache, kinds, cycles, br_inc, br_pred, sh_double, sh_left,
-            sh_circular)
+        control[FRAME], control[EXECUTED] = frame, executed
+        status = _INTERPRET(job, 1)
         if op == isa.OP_STA or op == isa.OP_IM:
-            _recheck_all(mem, first, length, offset, words, valid)
-        if frame != before:
-            _stale(input_addresses, block_at, valid)
+            _recheck_all(mem, tables)
+        if control[FRAME] != frame:
+            _stale(inputs, tables)
+        frame, executed = control[FRAME], control[EXECUTED]
         left -= 1
-        if status != fast.STATUS_SLICE:
+        if status != STATUS_SLICE:
             break
-        status = fast.STATUS_DONE
+        status = STATUS_DONE
+    control[FRAME], control[EXECUTED] = frame, executed
     for k in range(N_COUNTERS):
-        counts[0, k] += total[k]
-    return status, frame, executed
+        job.counts[k] += total[k]
+    return status
 
 
-_NO_RANGES = np.zeros(MEMORY, dtype=np.int64)
-"""``slot_of`` of a run without ranges (``Machine.run``): every address in slot 0."""
-
-
-def run(m: MachineState, *, start: int = -1, until: int = -1, budget: int = -1,
-        frame: int = 0, executed: int = 0, input_addresses: np.ndarray = fast.NO_ADDRESSES,
-        input_words: np.ndarray = fast.NO_WORDS,
-        record_addresses: np.ndarray = fast.NO_ADDRESSES, recorded: np.ndarray = fast.NO_WORDS,
-        slot_of: np.ndarray | None = None, frame_counts: np.ndarray | None = None,
-        slice_size: int | None = None) -> tuple[int, int, int]:
-    """As ``fast.run`` (the same arguments and result) on a 64K machine without a profile,
-    through the blocks of the code at ``start`` (at P if ``start`` < 0)."""
-    if slot_of is None:                 # counts per range are not kept: a scratch row
-        slot_of, frame_counts = _NO_RANGES, np.zeros((1, 1, N_COUNTERS), dtype=np.int64)
-    tr = translation(m.mem, start, until, slot_of, frame_counts.shape[1], m.p,
-                     int(m.counts[Counter.INSTRUCTIONS]))
-    return _fly(tr.functions, m.mem, m.regs, m.flags, m.counts.reshape(1, N_COUNTERS), slot_of,
-                frame_counts, input_addresses, input_words, record_addresses, recorded, start,
-                until, budget, frame, executed, fast.SLICE if slice_size is None else slice_size,
-                fast.decode_cache(m.memory_words), tr.first, tr.length, tr.offset, tr.words,
-                tr.valid, tr.block_at, tr.region_of, *fast.TABLES)
+def run(m: MachineState, job: layout.Job, slice_size: int = fast.SLICE) -> int:
+    """As ``fast.run`` (a job, its status) on a 64K machine without a profile, through the
+    blocks of the code at the job's start (at P if it has none)."""
+    control = job.control
+    tr = translation(m.mem, int(control[START]), int(control[UNTIL]), job.slot_of,
+                     job.frame_counts.shape[1], m.p, int(m.counts[Counter.INSTRUCTIONS]))
+    return _fly(job, tr.tables, slice_size)

@@ -16,7 +16,7 @@ from sigma2.files import OBJECT_LIMIT, read_text
 from sigma2.intrule import is_int
 from sigma2.text import line_column
 
-from .assembler import Assembly
+from .assembly import Assembly
 from .lexer import SIGNIFICANT, SYMBOL_CHARS
 from .symbols import ORIGIN_EXTERNAL
 
