@@ -181,16 +181,17 @@ class Flight:
         frame. Frame 0 is the state now."""
         reader = recorder.FrameReader(self.fdm)
         first = recorder.row(self._get)
-        rows = [[first[n] for n in CHANNELS]]
+        reads = []
         run = self.fdm.run
         for k in range(frames):
             if not (run() and run() and run() and run() and run() and run()):
                 raise AircraftError(f"JSBSim stopped in the frame ending at "
                                     f"t = {(k + 1) * STEPS_PER_FRAME * DT:.3f} s")
-            rows.append(reader.frame())
+            reads.append(reader.frame())
             if progress is not None and ((k + 1) % PROGRESS_FRAMES == 0 or k + 1 == frames):
                 progress(k + 1, frames)
-        return recorder.columns(rows)
+        means = recorder.means(reads)
+        return {n: np.concatenate([[first[n]], means[n]]) for n in CHANNELS}
 
     def fly_raw(self, frames: int) -> dict[str, np.ndarray]:
         """As ``fly``, every step recorded (``Raw.data``): one Python read per channel and

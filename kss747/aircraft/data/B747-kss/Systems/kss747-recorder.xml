@@ -3,76 +3,163 @@
 <system name="kss747-recorder">
   <channel name="kss-record" execute="kss/on">
     <fcs_function name="kss/rec/phase">
-      <function><ifthen><ge><property>kss/rec/phase</property><value>6</value></ge><value>1</value><sum><property>kss/rec/phase</property><value>1</value></sum></ifthen></function>
+      <function><ifthen><ge><property>kss/rec/phase</property><value>5</value></ge><value>0</value><sum><property>kss/rec/phase</property><value>1</value></sum></ifthen></function>
     </fcs_function>
     <fcs_function name="kss/rec/first">
-      <function><eq><property>kss/rec/phase</property><value>1</value></eq></function>
+      <function><eq><property>kss/rec/phase</property><value>0</value></eq></function>
     </fcs_function>
+  </channel>
+  <channel name="kss-record-first" execute="kss/rec/first">
     <fcs_function name="kss/rec/phi">
-      <function><ifthen><property>kss/rec/first</property><property>attitude/phi-rad</property><sum><property>kss/rec/phi</property><property>attitude/phi-rad</property></sum></ifthen></function>
+      <function><property>attitude/phi-rad</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/theta">
-      <function><ifthen><property>kss/rec/first</property><property>attitude/theta-rad</property><sum><property>kss/rec/theta</property><property>attitude/theta-rad</property></sum></ifthen></function>
+      <function><property>attitude/theta-rad</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/p">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/p-rad_sec</property><sum><property>kss/rec/p</property><property>velocities/p-rad_sec</property></sum></ifthen></function>
+      <function><property>velocities/p-rad_sec</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/q">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/q-rad_sec</property><sum><property>kss/rec/q</property><property>velocities/q-rad_sec</property></sum></ifthen></function>
+      <function><property>velocities/q-rad_sec</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/r">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/r-rad_sec</property><sum><property>kss/rec/r</property><property>velocities/r-rad_sec</property></sum></ifthen></function>
+      <function><property>velocities/r-rad_sec</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/u">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/u-fps</property><sum><property>kss/rec/u</property><property>velocities/u-fps</property></sum></ifthen></function>
+      <function><property>velocities/u-fps</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/v">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/v-fps</property><sum><property>kss/rec/v</property><property>velocities/v-fps</property></sum></ifthen></function>
+      <function><property>velocities/v-fps</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/w">
-      <function><ifthen><property>kss/rec/first</property><property>velocities/w-fps</property><sum><property>kss/rec/w</property><property>velocities/w-fps</property></sum></ifthen></function>
+      <function><property>velocities/w-fps</property></function>
     </fcs_function>
     <fcs_function name="kss/rec/alpha">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/alpha</property><product><property>aero/alpha-rad</property><ge><property>velocities/vg-fps</property><value>16.404199475065617</value></ge></product></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/beta">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/beta</property><product><property>aero/beta-rad</property><ge><property>velocities/vg-fps</property><value>16.404199475065617</value></ge></product></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fbx">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fbx</property><quotient><property>forces/fbx-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fby">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fby</property><quotient><property>forces/fby-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fbz">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fbz</property><quotient><property>forces/fbz-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/pdot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/pdot</property><property>accelerations/pdot-rad_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/qdot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/qdot</property><property>accelerations/qdot-rad_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/rdot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/rdot</property><property>accelerations/rdot-rad_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/udot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/udot</property><property>accelerations/udot-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/vdot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/vdot</property><property>accelerations/vdot-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/wdot">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/wdot</property><property>accelerations/wdot-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fx_eye">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fx_eye</property><property>accelerations/a-pilot-x-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fy_eye">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fy_eye</property><property>accelerations/a-pilot-y-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
     <fcs_function name="kss/rec/fz_eye">
-      <function><ifthen><property>kss/rec/first</property><value>0</value><sum><property>kss/rec/fz_eye</property><property>accelerations/a-pilot-z-ft_sec2</property></sum></ifthen></function>
+      <function><value>0</value></function>
     </fcs_function>
+  </channel>
+  <channel name="kss-record-rest" execute="kss/rec/phase">
+    <summer name="kss/rec/phi">
+      <input>kss/rec/phi</input>
+      <input>attitude/phi-rad</input>
+    </summer>
+    <summer name="kss/rec/theta">
+      <input>kss/rec/theta</input>
+      <input>attitude/theta-rad</input>
+    </summer>
+    <summer name="kss/rec/p">
+      <input>kss/rec/p</input>
+      <input>velocities/p-rad_sec</input>
+    </summer>
+    <summer name="kss/rec/q">
+      <input>kss/rec/q</input>
+      <input>velocities/q-rad_sec</input>
+    </summer>
+    <summer name="kss/rec/r">
+      <input>kss/rec/r</input>
+      <input>velocities/r-rad_sec</input>
+    </summer>
+    <summer name="kss/rec/u">
+      <input>kss/rec/u</input>
+      <input>velocities/u-fps</input>
+    </summer>
+    <summer name="kss/rec/v">
+      <input>kss/rec/v</input>
+      <input>velocities/v-fps</input>
+    </summer>
+    <summer name="kss/rec/w">
+      <input>kss/rec/w</input>
+      <input>velocities/w-fps</input>
+    </summer>
+    <fcs_function name="kss/rec/alpha">
+      <function><sum><property>kss/rec/alpha</property><product><property>aero/alpha-rad</property><ge><property>velocities/vg-fps</property><value>16.404199475065617</value></ge></product></sum></function>
+    </fcs_function>
+    <fcs_function name="kss/rec/beta">
+      <function><sum><property>kss/rec/beta</property><product><property>aero/beta-rad</property><ge><property>velocities/vg-fps</property><value>16.404199475065617</value></ge></product></sum></function>
+    </fcs_function>
+    <fcs_function name="kss/rec/fbx">
+      <function><sum><property>kss/rec/fbx</property><quotient><property>forces/fbx-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></function>
+    </fcs_function>
+    <fcs_function name="kss/rec/fby">
+      <function><sum><property>kss/rec/fby</property><quotient><property>forces/fby-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></function>
+    </fcs_function>
+    <fcs_function name="kss/rec/fbz">
+      <function><sum><property>kss/rec/fbz</property><quotient><property>forces/fbz-total-lbs</property><property>inertia/weight-lbs</property></quotient></sum></function>
+    </fcs_function>
+    <summer name="kss/rec/pdot">
+      <input>kss/rec/pdot</input>
+      <input>accelerations/pdot-rad_sec2</input>
+    </summer>
+    <summer name="kss/rec/qdot">
+      <input>kss/rec/qdot</input>
+      <input>accelerations/qdot-rad_sec2</input>
+    </summer>
+    <summer name="kss/rec/rdot">
+      <input>kss/rec/rdot</input>
+      <input>accelerations/rdot-rad_sec2</input>
+    </summer>
+    <summer name="kss/rec/udot">
+      <input>kss/rec/udot</input>
+      <input>accelerations/udot-ft_sec2</input>
+    </summer>
+    <summer name="kss/rec/vdot">
+      <input>kss/rec/vdot</input>
+      <input>accelerations/vdot-ft_sec2</input>
+    </summer>
+    <summer name="kss/rec/wdot">
+      <input>kss/rec/wdot</input>
+      <input>accelerations/wdot-ft_sec2</input>
+    </summer>
+    <summer name="kss/rec/fx_eye">
+      <input>kss/rec/fx_eye</input>
+      <input>accelerations/a-pilot-x-ft_sec2</input>
+    </summer>
+    <summer name="kss/rec/fy_eye">
+      <input>kss/rec/fy_eye</input>
+      <input>accelerations/a-pilot-y-ft_sec2</input>
+    </summer>
+    <summer name="kss/rec/fz_eye">
+      <input>kss/rec/fz_eye</input>
+      <input>accelerations/a-pilot-z-ft_sec2</input>
+    </summer>
   </channel>
 </system>
