@@ -145,12 +145,13 @@ class FrameReader:
 
     def __init__(self, fdm) -> None:
         pm = fdm.get_property_manager()
-        self._reads = [pm.get_node(p).get_double_value for p in READS]
+        self._nodes = [pm.get_node(p) for p in READS]
+        self._get = type(self._nodes[0]).get_double_value   # unbound: map calls it directly
         fdm["kss/rec/phase"] = STEPS_PER_FRAME - 1
 
     def frame(self) -> list[float]:
         """The values of ``READS`` now."""
-        return [read() for read in self._reads]
+        return list(map(self._get, self._nodes))
 
 
 def means(frames: Sequence[Sequence[float]]) -> dict[str, np.ndarray]:

@@ -8,7 +8,9 @@ only with:
   LGPL) and a comment saying what was changed and by whom;
 - the mass_balance inertia rescaled and two ballast point masses added (``loading``);
 - two <system> files loaded before its flight_control: ``kss747-pilots`` (the scripted pilots,
-  hand-written) and ``kss747-recorder`` (``recorder.sums_xml``).
+  hand-written) and ``kss747-recorder`` (``recorder.sums_xml``);
+- the products q S and q S b that begin every aerodynamic coefficient formed once per step
+  (``_hoist``), a speed-up that leaves every coefficient bit for bit the file's.
 """
 from __future__ import annotations
 
@@ -28,9 +30,11 @@ _NOTE = """
     <!-- kss747 variant (kss747.aircraft.variant, generated: do not edit): JSBSim's
          aircraft/B747/B747.xml (jsbsim {version}) with its inertia rebased for two ballast
          point masses at Heffley & Jewell's roll radius of gyration (NASA CR-2144),
-         whose weights each flown scenario sets (kss747.aircraft.loading), and the kss747
-         pilot and recorder systems. The file header above, its licence and its note are the
-         original's and apply to this file. -->
+         whose weights each flown scenario sets (kss747.aircraft.loading), the kss747
+         pilot and recorder systems, and q S and q S b formed once per step for the
+         aerodynamic coefficients (the same products in the same order: the same values).
+         The file header above, its licence and its note are the original's and apply to
+         this file. -->
 """
 
 
@@ -44,6 +48,33 @@ def _pointmass(name: str, where: tuple[float, float, float]) -> str:
             '            <weight unit="LBS"> 0 </weight>\n'
             f'            <location unit="IN"> <x> {x:.1f} </x> <y> {y:.1f} </y> '
             f"<z> {z:.1f} </z> </location>\n        </pointmass>\n")
+
+
+_Q_S = r"<property>aero/qbar-psf</property>\s*<property>metrics/Sw-sqft</property>"
+_HOISTED = """
+        <!-- kss747: q S and q S b once per step; each coefficient below multiplies on from
+             them in the file's order (JSBSim's product runs left to right from 1) -->
+        <function name="kss/aero/qS">
+            <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property>
+            </product>
+        </function>
+        <function name="kss/aero/qSb">
+            <product> <property>kss/aero/qS</property> <property>metrics/bw-ft</property>
+            </product>
+        </function>
+"""
+
+
+def _hoist(text: str) -> str:
+    """Every coefficient of <aerodynamics> begins with qbar x Sw (x bw in roll and yaw): read
+    those products, formed once per step by two pre-functions, instead."""
+    head, rest = text.split("    <aerodynamics>\n", 1)
+    aero, tail = rest.split("    </aerodynamics>", 1)
+    aero, nb = re.subn(_Q_S + r"\s*<property>metrics/bw-ft</property>",
+                       "<property>kss/aero/qSb</property>", aero)
+    aero, ns = re.subn(_Q_S, "<property>kss/aero/qS</property>", aero)
+    assert (nb, ns) == (9, 17) and "qbar-psf" not in aero, (nb, ns)
+    return head + "    <aerodynamics>\n" + _HOISTED + aero + "    </aerodynamics>" + tail
 
 
 def variant_xml() -> str:
@@ -60,7 +91,7 @@ def variant_xml() -> str:
                                                       loading.ballast_locations()))
     text = text.replace("    </mass_balance>", masses + "    </mass_balance>", 1)
     systems = ('    <system file="kss747-pilots"/>\n    <system file="kss747-recorder"/>\n')
-    return text.replace("    <flight_control", systems + "    <flight_control", 1)
+    return _hoist(text.replace("    <flight_control", systems + "    <flight_control", 1))
 
 
 def texts() -> dict[Path, str]:

@@ -29,9 +29,11 @@
     <!-- kss747 variant (kss747.aircraft.variant, generated: do not edit): JSBSim's
          aircraft/B747/B747.xml (jsbsim 1.3.3) with its inertia rebased for two ballast
          point masses at Heffley & Jewell's roll radius of gyration (NASA CR-2144),
-         whose weights each flown scenario sets (kss747.aircraft.loading), and the kss747
-         pilot and recorder systems. The file header above, its licence and its note are the
-         original's and apply to this file. -->
+         whose weights each flown scenario sets (kss747.aircraft.loading), the kss747
+         pilot and recorder systems, and q S and q S b formed once per step for the
+         aerodynamic coefficients (the same products in the same order: the same values).
+         The file header above, its licence and its note are the original's and apply to
+         this file. -->
 
     <metrics>
         <wingarea unit="FT2"> 5648 </wingarea>
@@ -419,12 +421,22 @@
     </flight_control>
     <aerodynamics>
 
+        <!-- kss747: q S and q S b once per step; each coefficient below multiplies on from
+             them in the file's order (JSBSim's product runs left to right from 1) -->
+        <function name="kss/aero/qS">
+            <product> <property>aero/qbar-psf</property> <property>metrics/Sw-sqft</property>
+            </product>
+        </function>
+        <function name="kss/aero/qSb">
+            <product> <property>kss/aero/qS</property> <property>metrics/bw-ft</property>
+            </product>
+        </function>
+
         <axis name="DRAG">
             <function name="aero/coefficient/CD0">
                 <description>Drag_at_zero_lift</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                       <table>
                           <independentVar>aero/alpha-rad</independentVar>
                           <tableData>
@@ -440,8 +452,7 @@
             <function name="aero/coefficient/CDi">
                 <description>Induced_drag</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>aero/cl-squared</property>
                     <value>0.0420</value>
                 </product>
@@ -449,8 +460,7 @@
             <function name="aero/coefficient/CDmach">
                 <description>Drag_due_to_mach</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                       <table>
                           <independentVar>velocities/mach</independentVar>
                           <tableData>
@@ -465,8 +475,7 @@
             <function name="aero/coefficient/CDflap">
                 <description>Drag_due_to_flaps</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/flap-pos-deg</property>
                     <value>0.001833</value>
                 </product>
@@ -474,8 +483,7 @@
             <function name="aero/coefficient/CDgear">
                 <description>Drag_due_to_gear</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>gear/gear-pos-norm</property>
                     <value>0.0110</value>
                 </product>
@@ -483,8 +491,7 @@
             <function name="aero/coefficient/CDsb">
                 <description>Drag_due_to_speedbrakes</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/speedbrake-pos-norm</property>
                     <value>0.0170</value>
                 </product>
@@ -492,8 +499,7 @@
             <function name="aero/coefficient/CDbeta">
                 <description>Drag_due_to_sideslip</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                       <table>
                           <independentVar>aero/beta-rad</independentVar>
                           <tableData>
@@ -509,8 +515,7 @@
             <function name="aero/coefficient/CDde">
                 <description>Drag_due_to_Elevator_Deflection</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/mag-elevator-pos-rad</property>
                     <value>0.0550</value>
                 </product>
@@ -521,8 +526,7 @@
             <function name="aero/coefficient/CYb">
                 <description>Side_force_due_to_beta</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>aero/beta-rad</property>
                     <value>-1.0000</value>
                 </product>
@@ -533,8 +537,7 @@
             <function name="aero/coefficient/CLalpha">
                 <description>Lift_due_to_alpha</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                       <table>
                           <independentVar>aero/alpha-rad</independentVar>
                           <tableData>
@@ -549,8 +552,7 @@
             <function name="aero/coefficient/dCLflap">
                 <description>Delta_Lift_due_to_flaps</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/flap-pos-deg</property>
                     <value>0.05</value>
                 </product>
@@ -558,8 +560,7 @@
             <function name="aero/coefficient/dCLsb">
                 <description>Delta_Lift_due_to_speedbrake</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/speedbrake-pos-norm</property>
                     <value>-0.0800</value>
                 </product>
@@ -567,8 +568,7 @@
             <function name="aero/coefficient/CLde">
                 <description>Lift_due_to_Elevator_Deflection</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>fcs/elevator-pos-rad</property>
                     <value>0.2000</value>
                 </product>
@@ -579,9 +579,7 @@
             <function name="aero/coefficient/Clb">
                 <description>Roll_moment_due_to_beta</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>aero/beta-rad</property>
                     <value>-0.1000</value>
                 </product>
@@ -589,9 +587,7 @@
             <function name="aero/coefficient/Clp">
                 <description>Roll_moment_due_to_roll_rate</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>aero/bi2vel</property>
                     <property>velocities/p-aero-rad_sec</property>
                     <value>-0.4000</value>
@@ -600,9 +596,7 @@
             <function name="aero/coefficient/Clr">
                 <description>Roll_moment_due_to_yaw_rate</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>aero/bi2vel</property>
                     <property>velocities/r-aero-rad_sec</property>
                     <value>0.1500</value>
@@ -611,9 +605,7 @@
             <function name="aero/coefficient/Clda">
                 <description>Roll_moment_due_to_aileron</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>fcs/left-aileron-pos-rad</property>
                       <table>
                           <independentVar>velocities/mach</independentVar>
@@ -627,9 +619,7 @@
             <function name="aero/coefficient/Cldr">
                 <description>Roll_moment_due_to_rudder</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>fcs/rudder-pos-rad</property>
                     <value>0.0100</value>
                 </product>
@@ -640,8 +630,7 @@
             <function name="aero/coefficient/Cmalpha">
                 <description>Pitch_moment_due_to_alpha</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>metrics/cbarw-ft</property>
                     <property>aero/alpha-rad</property>
                     <value>-0.7000</value>
@@ -650,8 +639,7 @@
             <function name="aero/coefficient/Cmde">
                 <description>Pitch_moment_due_to_elevator</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>metrics/cbarw-ft</property>
                     <property>fcs/elevator-pos-rad</property>
                       <table>
@@ -666,8 +654,7 @@
             <function name="aero/coefficient/Cmq">
                 <description>Pitch_moment_due_to_pitch_rate</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>metrics/cbarw-ft</property>
                     <property>aero/ci2vel</property>
                     <property>velocities/q-aero-rad_sec</property>
@@ -677,8 +664,7 @@
             <function name="aero/coefficient/Cmadot">
                 <description>Pitch_moment_due_to_alpha_rate</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
+                    <property>kss/aero/qS</property>
                     <property>metrics/cbarw-ft</property>
                     <property>aero/ci2vel</property>
                     <property>aero/alphadot-rad_sec</property>
@@ -691,9 +677,7 @@
             <function name="aero/coefficient/Cnb">
                 <description>Yaw_moment_due_to_beta</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>aero/beta-rad</property>
                     <value>0.1200</value>
                 </product>
@@ -701,9 +685,7 @@
             <function name="aero/coefficient/Cnr">
                 <description>Yaw_moment_due_to_yaw_rate</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>aero/bi2vel</property>
                     <property>velocities/r-aero-rad_sec</property>
                     <value>-0.1500</value>
@@ -712,9 +694,7 @@
             <function name="aero/coefficient/Cndr">
                 <description>Yaw_moment_due_to_rudder</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>fcs/rudder-pos-rad</property>
                     <value>-0.1000</value>
                 </product>
@@ -722,9 +702,7 @@
             <function name="aero/coefficient/Cnda">
                 <description>Adverse_yaw</description>
                 <product>
-                    <property>aero/qbar-psf</property>
-                    <property>metrics/Sw-sqft</property>
-                    <property>metrics/bw-ft</property>
+                    <property>kss/aero/qSb</property>
                     <property>fcs/left-aileron-pos-rad</property>
                     <value>0.0000</value>
                 </product>
