@@ -35,8 +35,12 @@ throttles 0..1 (std 0.31).
 """
 from __future__ import annotations
 
+import functools
+import re
+import xml.etree.ElementTree as ET
 from typing import Mapping
 
+from kss747.aircraft import variant
 from kss747.aircraft.model import KT
 from kss747.aircraft.recorder import FT
 
@@ -44,15 +48,54 @@ LOOPS = ("bank", "coordinate", "heading", "altitude", "climb", "pitch", "speed",
 """The loop switches (``kss/use/<loop>``) a script may set; ``turn`` is the turn's bank ramp."""
 SCRIPTS = ("roll", "takeoff", "touchdown")
 """The scripts with their own channel (``kss/scn/<name>``), which switch loops themselves."""
+SENSES = ("t", "h", "hdot", "v")
+"""The senses ``kss/<sense>`` (time since engage, s; c.g. height above ground, m; its rate,
+m/s; calibrated airspeed, m/s), each computed in its own channel (``kss/sense/<sense>``) only
+where a channel that can run reads it (``senses``): the height alone asks JSBSim for the
+terrain under the aircraft, the cost of a gear unit's contact test."""
+XML = variant.DATA / variant.NAME / "Systems" / "kss747-pilots.xml"
 GEAR_TOUCH_M = 5.6
 """m: the flare's zero height, about the c.g. height at which the main bogeys touch in the flare
 attitude (``kss/ref/gear-touch``)."""
 
 
+@functools.cache
+def _channels() -> tuple[tuple[str, frozenset[str], frozenset[str]], ...]:
+    """Each pilot channel but the senses': (execute property, properties it writes, senses it
+    reads)."""
+    read = re.compile(r"\bkss/(" + "|".join(SENSES) + r")(?![\w/-])")
+    out = []
+    for channel in ET.parse(XML).getroot().iter("channel"):
+        execute = channel.get("execute")
+        if execute.startswith("kss/sense/"):
+            continue
+        writes = {c.get("name") for c in channel}
+        writes |= {o.text.strip() for o in channel.iter("output")}
+        reads = read.findall(" ".join(channel.itertext()))
+        out.append((execute, frozenset(writes), frozenset(reads)))
+    return tuple(out)
+
+
+def senses(switches: set[str]) -> set[str]:
+    """The senses read by the channels that can run once ``switches`` (``kss/scn/<script>``,
+    ``kss/use/<loop>``) are on: those channels, and every channel whose execute property one
+    of them writes (a script switches loops on), read no others."""
+    on, needed, seen = set(switches), set(), set()
+    while True:
+        new = [c for c in _channels() if c[0] in on and c not in seen]
+        if not new:
+            return needed
+        for execute, writes, reads in new:
+            seen.add((execute, writes, reads))
+            on |= writes
+            needed |= reads
+
+
 def engage(fdm, s0: Mapping[str, float], script: str | None = None,
            loops: tuple[str, ...] = ()) -> None:
     """Switch the pilots on after the trim: references from the trimmed state ``s0``
-    (``recorder.row``, JSBSim units), time zero now, ``script``'s channel and ``loops`` on."""
+    (``recorder.row``, JSBSim units), time zero now, ``script``'s channel, ``loops`` and the
+    senses they read on."""
     fdm["kss/ref/theta"] = s0["theta"]
     fdm["kss/ref/h"] = s0["h_agl"] * FT
     fdm["kss/ref/hdot"] = s0["hdot"] * FT
@@ -60,8 +103,11 @@ def engage(fdm, s0: Mapping[str, float], script: str | None = None,
     fdm["kss/ref/throttle"] = s0["throttle"]
     fdm["kss/ref/gear-touch"] = GEAR_TOUCH_M
     fdm["kss/t0"] = fdm["simulation/sim-time-sec"]
+    switches = {f"kss/use/{loop}" for loop in loops}
     if script is not None:
-        fdm[f"kss/scn/{script}"] = 1.0
-    for loop in loops:
-        fdm[f"kss/use/{loop}"] = 1.0
+        switches.add(f"kss/scn/{script}")
+    for switch in sorted(switches):
+        fdm[switch] = 1.0
+    for sense in senses(switches):
+        fdm[f"kss/sense/{sense}"] = 1.0
     fdm["kss/on"] = 1.0

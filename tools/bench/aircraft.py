@@ -1,25 +1,44 @@
 """Real-time factor of every flown scenario from an empty cache, beside JSBSim alone.
 
     python tools/bench/aircraft.py [--seconds 3600] [--repeats 3] [--names takeoff,roll]
+    python tools/bench/aircraft.py --against /work/main [--seconds 3600] [--repeats 3]
 
 Per scenario and repeat, alternating: (a) ``kss747.aircraft.fly(name, seconds)`` into a fresh
 temporary ``KSS747_CACHE`` (load, trim, the pilots and the frame sums inside JSBSim, the reads
 once a frame, the history, the cache file written); (b) JSBSim alone: the same aircraft
 loaded, trimmed and started the same way, then stepped ``seconds`` x 120 times with nothing
 else (no pilots, no recorder, no reads). Prints the medians of the wall times, the real-time
-factors (flight seconds per wall second) and (a)/(b), with the load average before and after:
+factors (flight seconds per wall second) and (b)/(a), with the load average before and after:
 the machine is shared, so the ratio is the figure to compare across runs.
+
+``--against TREE`` compares this checkout with another one (e.g. main's) instead: per scenario
+and repeat, (a) in a child process importing kss747 from this tree, then the same in one
+importing it from TREE, each timing ``fly`` alone (not the interpreter's start); prints both
+medians, both real-time factors and TREE's time over ours (the speed-up).
 """
 from __future__ import annotations
 
 import argparse
 import os
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
+from pathlib import Path
 
 from kss747.aircraft import SECONDS, flown
 from kss747.aircraft.model import DT, Flight
+
+HERE = Path(__file__).resolve().parents[2]
+CHILD = """import os, sys, tempfile, time
+from kss747.aircraft import flown
+with tempfile.TemporaryDirectory() as cache:
+    os.environ["KSS747_CACHE"] = cache
+    t = time.perf_counter()
+    flown.fly(sys.argv[1], float(sys.argv[2]))
+    print(time.perf_counter() - t)
+"""
 
 
 def flown_hour(name: str, seconds: float) -> float:
@@ -28,6 +47,14 @@ def flown_hour(name: str, seconds: float) -> float:
         t = time.perf_counter()
         flown.fly(name, seconds)
         return time.perf_counter() - t
+
+
+def flown_in(tree: Path, name: str, seconds: float) -> float:
+    """``flown_hour`` in a child process importing kss747 from ``tree``."""
+    env = dict(os.environ, PYTHONPATH=str(tree))
+    done = subprocess.run([sys.executable, "-c", CHILD, name, repr(seconds)], env=env,
+                          capture_output=True, text=True, check=True)
+    return float(done.stdout.split()[-1])
 
 
 def jsbsim_alone(name: str, seconds: float) -> float:
@@ -46,18 +73,27 @@ def main() -> None:
     ap.add_argument("--seconds", type=float, default=3600.0)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--names", default=",".join(SECONDS))
+    ap.add_argument("--against", type=Path, help="another checkout to compare with")
     args = ap.parse_args()
     print(f"load average before: {os.getloadavg()}")
-    print(f"{'scenario':12s} {'flown s':>8s} {'x real':>7s} {'alone s':>8s} {'x real':>7s} "
-          f"{'ratio':>6s}")
+    if args.against:
+        print(f"{'scenario':12s} {'ours s':>8s} {'x real':>7s} {'theirs s':>8s} {'x real':>7s} "
+              f"{'speed-up':>8s}   (theirs: {args.against})")
+    else:
+        print(f"{'scenario':12s} {'flown s':>8s} {'x real':>7s} {'alone s':>8s} {'x real':>7s} "
+              f"{'ratio':>6s}")
     for name in args.names.split(","):
-        ours, alone = [], []
+        ours, other = [], []
         for _ in range(args.repeats):
-            ours.append(flown_hour(name, args.seconds))
-            alone.append(jsbsim_alone(name, args.seconds))
-        a, b = statistics.median(ours), statistics.median(alone)
+            if args.against:
+                ours.append(flown_in(HERE, name, args.seconds))
+                other.append(flown_in(args.against, name, args.seconds))
+            else:
+                ours.append(flown_hour(name, args.seconds))
+                other.append(jsbsim_alone(name, args.seconds))
+        a, b = statistics.median(ours), statistics.median(other)
         print(f"{name:12s} {a:8.2f} {args.seconds / a:6.0f}x {b:8.2f} {args.seconds / b:6.0f}x "
-              f"{b / a:6.2f}", flush=True)
+              f"{b / a:{8 if args.against else 6}.2f}", flush=True)
     print(f"load average after: {os.getloadavg()}")
 
 

@@ -3,7 +3,7 @@
   The scripted pilots of the kss747 flown scenarios, as JSBSim system channels (part of the
   kss747 project, MIT licence; the gains, rationale and units are documented in
   kss747/aircraft/pilots.py, which sets the kss/ref/* trim references, kss/t0 and the
-  kss/scn/* and kss/use/* switches before the first step).
+  kss/scn/*, kss/use/* and kss/sense/* switches before the first step).
   Everything runs inside JSBSim's FCS, before the aircraft's own flight_control channel, once
   per 1/120 s step: the state (attitude, rates, speeds) is the step's propagated one, the
   auxiliary values (wow) those of the step before. Units: SI (m, m/s, rad) in kss/*.
@@ -33,20 +33,32 @@
   <property value="0">kss/use/pitch</property>
   <property value="0">kss/use/speed</property>
   <property value="0">kss/use/turn</property>
+  <property value="0">kss/sense/t</property>
+  <property value="0">kss/sense/h</property>
+  <property value="0">kss/sense/hdot</property>
+  <property value="0">kss/sense/v</property>
 
-  <channel name="kss-sense" execute="kss/on">
+  <!-- the senses, each computed only while a channel that reads it can run
+       (pilots.engage sets kss/sense/*) -->
+  <channel name="kss-sense-t" execute="kss/sense/t">
     <fcs_function name="kss/t">
       <function><difference><property>simulation/sim-time-sec</property>
         <property>kss/t0</property></difference></function>
     </fcs_function>
+  </channel>
+  <channel name="kss-sense-h" execute="kss/sense/h">
     <fcs_function name="kss/h">
       <function><product><property>position/h-agl-ft</property><value>0.3048</value>
       </product></function>
     </fcs_function>
+  </channel>
+  <channel name="kss-sense-hdot" execute="kss/sense/hdot">
     <fcs_function name="kss/hdot">
       <function><product><property>velocities/h-dot-fps</property><value>0.3048</value>
       </product></function>
     </fcs_function>
+  </channel>
+  <channel name="kss-sense-v" execute="kss/sense/v">
     <fcs_function name="kss/v">
       <function><product><property>velocities/vc-kts</property>
         <value>0.51444444444444444</value></product></function>
