@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from kss747.aircraft import SECONDS, flown, loading, model, station, variant
+from kss747.aircraft import SECONDS, flown, loading, model, pilots, station, variant
 from kss747.aircraft.model import G0
 from kss747.aircraft.pilots import LOOPS
 from kss747.scenarios import CENTROID_X
@@ -156,3 +156,43 @@ def test_the_cli_shows_the_aircraft_bar_for_a_long_fresh_flight(monkeypatch):
     assert result.exit_code == 0 and "aircraft" in result.stderr
     again = CliRunner().invoke(main, ["fly", "--scenario", "roll", "--seconds", "5"])
     assert again.exit_code == 0 and "aircraft" not in again.stderr      # from the cache
+
+
+# -- the speed-ups leave every flight bit for bit as it was ------------------------------------
+def same(a, b) -> bool:
+    return all(a_group.keys() == b_group.keys()
+               and all(np.array_equal(a_group[k], b_group[k]) for k in a_group)
+               for a_group, b_group in ((a.si, b.si), (a.aircraft, b.aircraft),
+                                        (a.discretes, b.discretes)))
+
+
+def test_each_scenario_computes_the_senses_its_channels_read():
+    expected = {"takeoff": {"t", "h", "v"}, "roll": {"t"}, "turn": set(pilots.SENSES),
+                "touchdown": set(pilots.SENSES), "turbulence": {"h", "hdot"}}
+    for name, senses in expected.items():
+        plan = flown._plan(name, {})
+        switches = {f"kss/use/{loop}" for loop in plan.loops}
+        switches |= {f"kss/scn/{plan.script}"} if plan.script else set()
+        assert pilots.senses(switches) == senses, name
+
+
+@pytest.mark.parametrize("name", list(SECONDS))
+def test_a_sense_left_off_is_one_no_channel_reads(flights, monkeypatch, name):
+    """Every sense on gives the same flight: ``pilots.senses`` misses none a channel reads."""
+    monkeypatch.setattr(pilots, "senses", lambda switches: set(pilots.SENSES))
+    assert same(flown.fly_fresh(name, SECONDS[name]), flights[name])
+
+
+def test_the_hoisted_aerodynamics_fly_as_the_files_own(tmp_path, monkeypatch):
+    """q S and q S b formed once per step give the coefficients of the file's own products
+    bit for bit: the variant written without ``_hoist`` flies the same roll."""
+    hoisted = flown.fly_fresh("roll", 10.0)
+    monkeypatch.setattr(variant, "_hoist", lambda text: text)
+    for path, text in variant.texts().items():
+        where = tmp_path / path.relative_to(variant.DATA)
+        where.parent.mkdir(parents=True, exist_ok=True)
+        where.write_text(text)
+    (tmp_path / variant.NAME / "Systems" / "kss747-pilots.xml").write_text(pilots.XML.read_text())
+    monkeypatch.setattr(variant, "DATA", tmp_path)
+    assert "kss/aero/qS" not in (tmp_path / variant.NAME / f"{variant.NAME}.xml").read_text()
+    assert same(flown.fly_fresh("roll", 10.0), hoisted)
