@@ -94,10 +94,9 @@ def _add(name: str) -> str:
     """A step of channel ``name``'s running sum: a <summer> (0 + sum + value, the order numpy
     sums in) where the value is a property, else a function of the same order."""
     acc = f"kss/rec/{name}"
-    if name in STATE or name not in _GATED + _FORCES:
-        prop = STATE.get(name) or DERIVED[name]
+    if name not in _GATED + _FORCES:
         return (f'    <summer name="{acc}">\n      <input>{acc}</input>\n'
-                f"      <input>{prop}</input>\n    </summer>\n")
+                f"      <input>{STATE.get(name, DERIVED.get(name))}</input>\n    </summer>\n")
     return _function(name, f"<sum><property>{acc}</property>{_term(name)}</sum>")
 
 
