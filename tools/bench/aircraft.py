@@ -14,7 +14,8 @@ the machine is shared, so the ratio is the figure to compare across runs.
 ``--against TREE`` compares this checkout with another one (e.g. main's) instead: per scenario
 and repeat, (a) in a child process importing kss747 from this tree, then the same in one
 importing it from TREE, each timing ``fly`` alone (not the interpreter's start); prints both
-medians, both real-time factors and TREE's time over ours (the speed-up).
+medians, both real-time factors and TREE's time over ours (the speed-up), of the wall times
+and (on a loaded machine the steadier figure) of the children's CPU times.
 """
 from __future__ import annotations
 
@@ -35,9 +36,9 @@ CHILD = """import os, sys, tempfile, time
 from kss747.aircraft import flown
 with tempfile.TemporaryDirectory() as cache:
     os.environ["KSS747_CACHE"] = cache
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     flown.fly(sys.argv[1], float(sys.argv[2]))
-    print(time.perf_counter() - t)
+    print(time.perf_counter() - t, time.process_time() - c)
 """
 
 
@@ -49,12 +50,13 @@ def flown_hour(name: str, seconds: float) -> float:
         return time.perf_counter() - t
 
 
-def flown_in(tree: Path, name: str, seconds: float) -> float:
-    """``flown_hour`` in a child process importing kss747 from ``tree``."""
+def flown_in(tree: Path, name: str, seconds: float) -> tuple[float, float]:
+    """``flown_hour`` in a child process importing kss747 from ``tree``: wall and CPU s."""
     env = dict(os.environ, PYTHONPATH=str(tree))
     done = subprocess.run([sys.executable, "-c", CHILD, name, repr(seconds)], env=env,
                           capture_output=True, text=True, check=True)
-    return float(done.stdout.split()[-1])
+    wall, cpu = done.stdout.split()[-2:]
+    return float(wall), float(cpu)
 
 
 def jsbsim_alone(name: str, seconds: float) -> float:
@@ -78,22 +80,29 @@ def main() -> None:
     print(f"load average before: {os.getloadavg()}")
     if args.against:
         print(f"{'scenario':12s} {'ours s':>8s} {'x real':>7s} {'theirs s':>8s} {'x real':>7s} "
-              f"{'speed-up':>8s}   (theirs: {args.against})")
+              f"{'speed-up':>8s} {'CPU: ours':>10s} {'theirs':>7s} {'speed-up':>8s}"
+              f"   (theirs: {args.against})")
     else:
         print(f"{'scenario':12s} {'flown s':>8s} {'x real':>7s} {'alone s':>8s} {'x real':>7s} "
               f"{'ratio':>6s}")
     for name in args.names.split(","):
-        ours, other = [], []
+        if args.against:
+            runs = [(flown_in(HERE, name, args.seconds), flown_in(args.against, name,
+                                                                   args.seconds))
+                    for _ in range(args.repeats)]
+            (a, ca), (b, cb) = ([statistics.median(r[i][j] for r in runs) for j in (0, 1)]
+                                for i in (0, 1))
+            print(f"{name:12s} {a:8.2f} {args.seconds / a:6.0f}x {b:8.2f} "
+                  f"{args.seconds / b:6.0f}x {b / a:8.2f} {ca:10.2f} {cb:7.2f} {cb / ca:8.2f}",
+                  flush=True)
+            continue
+        ours, alone = [], []
         for _ in range(args.repeats):
-            if args.against:
-                ours.append(flown_in(HERE, name, args.seconds))
-                other.append(flown_in(args.against, name, args.seconds))
-            else:
-                ours.append(flown_hour(name, args.seconds))
-                other.append(jsbsim_alone(name, args.seconds))
-        a, b = statistics.median(ours), statistics.median(other)
+            ours.append(flown_hour(name, args.seconds))
+            alone.append(jsbsim_alone(name, args.seconds))
+        a, b = statistics.median(ours), statistics.median(alone)
         print(f"{name:12s} {a:8.2f} {args.seconds / a:6.0f}x {b:8.2f} {args.seconds / b:6.0f}x "
-              f"{b / a:{8 if args.against else 6}.2f}", flush=True)
+              f"{b / a:6.2f}", flush=True)
     print(f"load average after: {os.getloadavg()}")
 
 
