@@ -29,9 +29,9 @@ def fly_at(steps: int, name: str) -> History:
     model.DT, model.STEPS_PER_FRAME, recorder.STEPS_PER_FRAME = 1 / (20 * steps), steps, steps
     try:
         raw, meta = flown.fly_raw(name, SECONDS[name])
+        return history(raw.frames(), meta)
     finally:
         model.DT, model.STEPS_PER_FRAME, recorder.STEPS_PER_FRAME = saved
-    return history(raw.frames(), meta)
 
 
 def phases(h: History) -> str:
