@@ -259,7 +259,9 @@ class Row:
 
 @dataclass(frozen=True)
 class ScenarioComparison:
-    """Everything one scenario's comparison computed (rows by symbol, and the three runs)."""
+    """Everything one scenario's comparison computed (rows by symbol, and the three runs);
+    of a scenario with the aircraft's channels, the perceived motion and the cue errors of the
+    cab's achieved motion and, prefixed ``cmd_``, of the commanded one (``cues.cue_errors``)."""
 
     name: str
     t: np.ndarray
@@ -268,6 +270,7 @@ class ScenarioComparison:
     programmed: ref.Run                   # fraction units
     written: dict[str, np.ndarray]        # SI
     perceived: object = None              # kss747.perception.Assessment of the flight, or None
+    cue_errors: Mapping[str, float] = field(default_factory=dict)   # cues.cue_errors
     params: Mapping[str, object] = field(default_factory=dict)   # the scenario's, if any
 
     @property
@@ -373,8 +376,8 @@ def compare_scenario(scenario, seconds: float) -> ScenarioComparison:
     c = replace(compare_words(scenario.name, words_by_symbol(flight.input_words[1]),
                               emulator=emulator_words(flight.words)),
                 params=scenario_params.recorded(flight.meta))
-    try:                                 # the perceived motion, where the history has cues
-        return replace(c, perceived=perception.assess(flight))
+    try:                                 # the cues, where the history has the aircraft's
+        return replace(c, perceived=perception.assess(flight), cue_errors=cues.cue_errors(flight))
     except cues.CueError:
         return c
 
@@ -392,14 +395,16 @@ def compare_all(names, seconds: float = DEFAULT_SECONDS) -> dict[str, ScenarioCo
 
 def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
     """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...},
-    "perceived_motion": {...} or None}}, "params": {NAME: {PARAMETER: value}}}``
-    (``perception.Assessment.as_json``; ``params``: each scenario's, {} if it has none)."""
+    "perceived_motion": {...} or None, "cue_errors": {...} or None}}, "params": {NAME:
+    {PARAMETER: value}}}`` (``perception.Assessment.as_json``, ``cues.cue_errors``; ``params``:
+    each scenario's, {} if it has none)."""
     scenarios = {}
     for name, c in results.items():
         groups = {"outputs": {}, "states": {}}
         for n, r in c.rows.items():
             groups["outputs" if r.role == "output" else "states"][n] = r.as_json()
         groups["perceived_motion"] = c.perceived.as_json() if c.perceived else None
+        groups["cue_errors"] = dict(c.cue_errors) or None
         scenarios[name] = groups
     return {"ok": all(c.ok for c in results.values()), "scenarios": scenarios,
             "params": {name: dict(c.params) for name, c in results.items()}}
@@ -421,6 +426,15 @@ def table(c: ScenarioComparison) -> str:
         lines.append(f"{r.symbol:<9} {r.role:<6} {r.max_lsb:8.2f} {r.rms_lsb:8.2f} "
                      f"{r.bound_lsb:8.2f} {r.max_si:10.3g} {r.unit:<8} "
                      f"{_g(r.written_max_si):>12}  {mark}")
+    if c.cue_errors:
+        from kss747.cues import CUES
+        lines += ["", "cue errors, |cab - aircraft| RMS / peak (specific force m/s^2, rates "
+                  "rad/s):"]
+        for prefix, what in (("", "achieved "), ("cmd_", "commanded")):
+            lines.append(f"  {what} " + "  ".join(
+                f"{stem} {c.cue_errors[f'{prefix}{stem}_rms_{unit}']:.3g}/"
+                f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}"
+                for stem, _, unit in CUES))
     if c.perceived is not None:
         from kss747 import perception
         lines += ["", perception.table(c.perceived, c.name)]

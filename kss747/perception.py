@@ -9,10 +9,11 @@ taken to the 20 Hz frames by the bilinear transform (``scipy.signal``) and run f
 state of the first frame, so that 1 g at rest is perceived as 1 g from frame 0.
 
 Per scenario (``assess``): the perceived angular velocity and specific force of the aircraft
-(``kss747.cues.aircraft``: at the motion centroid) and of the simulator (``kss747.cues``: the
-commanded cab motion), their differences, the time each spends above the perception threshold
-(Telban and Cardullo's, after Reid and Nahon), and the false cues: intervals where the
-simulator's perceived cue is above threshold and of the opposite sign to the aircraft's.
+(``kss747.cues.aircraft``: at the program's pilot station) and of the simulator
+(``kss747.cues.flight_cab``: the cab motion the base achieves), their differences, the time each
+spends above the perception threshold (Telban and Cardullo's, after Reid and Nahon), and the
+false cues: intervals where the simulator's perceived cue is above threshold and of the
+opposite sign to the aircraft's.
 """
 from __future__ import annotations
 
@@ -142,6 +143,7 @@ class Assessment:
     aircraft: np.ndarray            # (F, 6) perceived, change from REST
     simulator: np.ndarray           # (F, 6) perceived, change from REST
     false: list[FalseCue]
+    source: str                     # the simulator side's ``Cues.source``
 
     def as_json(self) -> dict:
         th = thresholds()
@@ -158,7 +160,7 @@ class Assessment:
                 "difference_above_s": float(np.sum(np.abs(d[:, i]) > th[i]) * FRAME_S),
                 "false_cue_s": float(sum(f.end_s - f.start_s + FRAME_S
                                          for f in self.false if f.axis == axis))}
-        return {"vestibular_set": self.name, "simulator_cues": cues.SOURCE_COMMANDED,
+        return {"vestibular_set": self.name, "simulator_cues": self.source,
                 "axes": axes, "false_cues": [f.as_json() for f in self.false]}
 
 
@@ -166,8 +168,9 @@ def assess(flight, name: str = DEFAULT_SET) -> Assessment:
     """The perceived motion of a ``harness.Flight``: the aircraft's cues (its history) and the
     cab's (``cues.flight_cab``) through the set ``name``."""
     air = perceive(cues.aircraft(flight.history), name) - REST
-    sim = perceive(cues.flight_cab(flight), name) - REST
-    return Assessment(name, air, sim, false_cues(air, sim))
+    cab = cues.flight_cab(flight)
+    sim = perceive(cab, name) - REST
+    return Assessment(name, air, sim, false_cues(air, sim), cab.source)
 
 
 def table(a: Assessment, scenario: str) -> str:

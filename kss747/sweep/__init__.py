@@ -9,12 +9,12 @@ whose ``Table`` (rows in run order, so local and cluster tables are identical) `
 writes as CSV or Parquet and ``read_csv`` reads back (``table``). Ctrl-C during ``run_sweep``
 ends its workers and raises ``SweepInterrupted`` with the runs that finished.
 """
-from kss747.cues import body_rates  # sweep.body_rates, as before: the one in kss747.cues
+from kss747.cues import CUES, body_rates, cue_errors  # as before: the ones in kss747.cues
 from kss747.errors import SpecError, SweepError, SweepInterrupted, TableError
 from kss747.sweep.cluster import CLOSE_TIMEOUT_S, HANDSHAKE_TIMEOUT_S, WORKERS_TIMEOUT_S
 from kss747.sweep.constants import DecConstant, constant, dec_constants, patched_image
-from kss747.sweep.metrics import (COMMANDS, CUES, cue_errors, fly_run, metrics,
-                                  scaled_history, scenario_of, stroke_used)
+from kss747.sweep.metrics import (COMMANDS, fly_run, metrics, scaled_history, scenario_of,
+                                  stroke_used)
 from kss747.sweep.running import MAX_WORKERS, Result, local_workers, run_sweep
 from kss747.sweep.spec import (INPUT_GROUPS, MAX_DEPTH, MAX_NAME, MAX_RUNS, MAX_TEXT,
                                SCALABLE, SPEC_LIMIT, Run, Spec, load_spec)

@@ -3,7 +3,7 @@ Parquet and read back from CSV exactly.
 
 Every cell fits its column's kind (``Table.kind``): text columns hold a str, integer columns an
 int, number columns a float; an empty cell (None) is a number not there: the run failed or was
-not flown, or the scenario lacks the channel it needs (``metrics.cue_errors``). A row's
+not flown, or the scenario lacks the channel it needs (``kss747.cues.cue_errors``). A row's
 ``status`` is ``ok``, ``error`` (its message in ``error``) or ``interrupted`` (Ctrl-C stopped the
 sweep before the run finished: it was not flown).
 """
@@ -19,19 +19,21 @@ from typing import Any, Mapping
 from kss747 import checks, cue_columns, outputs
 from kss747.errors import OutputError, SweepError, TableError
 from kss747.sweep.constants import constant
-from kss747.sweep.metrics import COMMANDS, CUES
+from kss747.cues import CUES
+from kss747.sweep.metrics import COMMANDS
 from kss747.sweep.spec import Run, Spec
 
 METRIC_COLUMNS = (
     ["status", "error", "frames"] + [f"peak_{s}_{u}" for s, u in COMMANDS]
     + ["stroke_used_pct", "leg_min_m", "leg_max_m", "limit_violations", "frames_over_limit",
-       "first_violation"]
-    + [f"{stem}_{kind}_{unit}" for stem, _, unit in CUES for kind in ("rms", "peak")]
+       "first_violation", "achieved_stroke_used_pct", "frames_limited"]
+    + [f"{prefix}{stem}_{kind}_{unit}" for prefix in ("", "cmd_") for stem, _, unit in CUES
+       for kind in ("rms", "peak")]
     + ["cpu_mean_us", "cpu_max_us"])
 """The metric columns of every row (after the run's parameters)."""
 TEXT_COLUMNS = {"scenario", "variant", "model", "status", "error", "first_violation"}
 INT_COLUMNS = {"run", "severity", "seed", "frames", "limit_violations", "frames_over_limit",
-               "false_cues"}
+               "frames_limited", "false_cues"}
 STATUSES = ("ok", "error", "interrupted")
 """A row's ``status``: flown, failed (``error`` says why), not flown (the sweep was stopped)."""
 NOT_FLOWN = {"status": "interrupted", "error": "not flown: the sweep was interrupted (Ctrl-C)"}
