@@ -1,4 +1,4 @@
-"""Typed errors of the kss747 application. Library code raises these; only ``cli.py`` turns
+"""Typed errors of the kss747 application. Library code raises these; only ``kss747.cli`` turns
 them into messages and exit codes (as ``sigma2.cli`` does for ``sigma2.Sigma2Error``)."""
 from __future__ import annotations
 

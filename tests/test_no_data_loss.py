@@ -85,7 +85,7 @@ def test_no_output_reaches_the_programs_sources_however_it_is_spelled(program):
         (["kss747", [*fly, "--out", "asm/reconstructed/../MOTXREF.asm"]], "assembly sources"),
         (["kss747", [*fly, "--csv", "hard.csv"]], "a hard link of a file in the program's"),
         (["kss747", [*fly, "--csv", "kss747/data/table1.json"]], "the kss747 package"),
-        (["kss747", ["platform", "--plot", "kss747/cli.py"]], "the kss747 package"),
+        (["kss747", ["platform", "--plot", "kss747/cli/__init__.py"]], "the kss747 package"),
         (["kss747", [*fly, "--plot", "kss747/new.png"]], "the kss747 package"),  # a new name too
         (["kss747", [*fly, "--out", "sigma2/isa.py"]], "the sigma2 package"),
         (["sigma2", ["asm", "ok.asm", "-o", "sigma2/cli.py"]], "the sigma2 package"),

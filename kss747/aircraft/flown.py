@@ -8,10 +8,8 @@ heights are the c.g. height above the (flat) runway.
 """
 from __future__ import annotations
 
-import contextlib
-import contextvars
 from dataclasses import dataclass, field
-from typing import Callable, Iterator, Mapping
+from typing import Callable, Mapping
 
 import jsbsim
 import numpy as np
@@ -19,7 +17,8 @@ import numpy as np
 from kss747 import checks, scenario_params
 from kss747.aircraft import cache, loading, pilots
 from kss747.aircraft.loading import Loading
-from kss747.aircraft.model import MODEL, Flight, Progress, Raw, Trim
+from kss747.aircraft.model import MODEL, Flight, Raw, Trim
+from kss747.aircraft.progress import Progress, current
 from kss747.aircraft.sampling import SPEED_ZERO, history, si
 from kss747.errors import Kss747Error
 from kss747.scenario_params import Parameter
@@ -172,24 +171,6 @@ def _frames(seconds: float) -> int:
     return len(frame_times(check_seconds(seconds)))
 
 
-SHOW_PROGRESS_FRAMES = 8_000
-"""Frames (400 s of flight) above which a flight reports its progress (``reporting``): about a
-second of JSBSim on a quiet machine (tools/bench/aircraft.py)."""
-_PROGRESS: contextvars.ContextVar[Progress | None] = contextvars.ContextVar("progress",
-                                                                            default=None)
-
-
-@contextlib.contextmanager
-def reporting(progress: Progress) -> Iterator[None]:
-    """Within the block, every flight of over ``SHOW_PROGRESS_FRAMES`` frames that is flown
-    (not read from the cache) calls ``progress(frames flown, frames in all)`` as it goes."""
-    token = _PROGRESS.set(progress)
-    try:
-        yield
-    finally:
-        _PROGRESS.reset(token)
-
-
 def _session(name: str, frames: int, plan: Plan) -> tuple[Flight, dict]:
     """A JSBSim session loaded, trimmed and engaged for ``plan``, and the history's meta."""
     flight = Flight(plan.seed)
@@ -246,7 +227,7 @@ def fly(name: str, seconds: float, use_cache: bool = True, **params: object) -> 
         hit = cache.load(key, frames)
         if hit is not None:
             return hit
-    progress = _PROGRESS.get() if frames > SHOW_PROGRESS_FRAMES else None
+    progress = current(frames)
     h = fly_fresh(name, seconds, progress, **params)
     if use_cache:
         cache.save(key, h)

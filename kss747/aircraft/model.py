@@ -25,6 +25,7 @@ import jsbsim
 import numpy as np
 
 from kss747.aircraft import loading, recorder, variant
+from kss747.aircraft.progress import Progress
 from kss747.aircraft.recorder import CHANNELS, STEPS_PER_FRAME
 from kss747.errors import Kss747Error
 
@@ -114,10 +115,6 @@ class Raw:
                 body = x[1:].reshape(-1, STEPS_PER_FRAME).mean(axis=1)
                 out[name] = np.concatenate([x[:1], body])
         return out
-
-
-Progress = Callable[[int, int], None]
-"""Called as (frames flown, frames in all) while a flight is under way."""
 
 
 class Flight:

@@ -1,0 +1,80 @@
+"""``kss747 compare``: emulator against the reference models."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import click
+
+from kss747 import catalog, compare
+from kss747.cli.common import (
+    PARAM,
+    configured,
+    echo_for,
+    fails_cleanly,
+    outputs,
+    shows_aircraft_progress,
+    written,
+)
+from kss747.frame import FRAME_S
+from kss747.scenarios import MAX_SECONDS, check_seconds
+from sigma2.options import Real
+
+
+@click.command("compare")
+@click.option("--scenario", "scenario", default="all", show_default=True,
+              help="A scenario name, a .csv/.npz scenario file, or 'all' (every named one).")
+@click.option("--seconds", type=Real(FRAME_S, MAX_SECONDS, "s"), default=60.0,
+              show_default=True, help="Length of each scenario in seconds (a whole number of "
+                                      "50 ms frames).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
+@click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
+              help="Draw the worst cases of each scenario to DIR/compare-NAME.png.")
+@click.option("--departures", is_flag=True,
+              help="Instead: the effect of each departure of the program from the report on "
+                   "the six commands (a Markdown table, docs/DEVIATIONS.md).")
+@PARAM
+@click.pass_context
+@fails_cleanly
+@shows_aircraft_progress
+def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+                plot_dir: str | None, departures: bool, params: tuple[str, ...]) -> None:
+    """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
+    Exit status 1 when a difference exceeds its bound."""
+    check_seconds(seconds)
+    if scenario == "all" and params:
+        raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
+                                 "kss747 fly --list shows each one's)", ctx=ctx,
+                                 param_hint="'--param'")
+    names = catalog.names() if scenario == "all" else [scenario]
+    scenarios = [configured(ctx, catalog.get(n), params) for n in names]
+    if departures:
+        if as_json or plot_dir:
+            raise click.UsageError("--departures prints a Markdown table; it takes neither "
+                                   "--json nor --plot")
+        click.echo(compare.departures_markdown(compare.departures(scenarios, seconds)))
+        return
+    paths = {}
+    if plot_dir:
+        if not Path(plot_dir).is_dir():
+            raise click.ClickException(f"{plot_dir}: no such directory (for --plot)")
+        paths = {s.name: str(Path(plot_dir) / f"compare-{Path(s.name).stem}.png")
+                 for s in scenarios}
+    with outputs({f"--plot ({name})": path for name, path in paths.items()},
+                 catalog.scenario_files(names)) as files:
+        results = {s.name: compare.compare_scenario(s, seconds) for s in scenarios}
+        for name, path in paths.items():
+            compare.plot(results[name], path, write=files.write)
+        say = echo_for(files)
+        if as_json:
+            say(json.dumps(compare.as_json(results), indent=1))
+        else:
+            say("\n\n".join(compare.table(c) for c in results.values()))
+            bad = [n for n, c in results.items() if not c.ok]
+            say(f"\n{len(results)} scenario(s), {sum(len(c.t) for c in results.values())} "
+                f"frames: " + (f"NOT within the bounds: {', '.join(bad)}" if bad else
+                               "every output and state within its derived bound"))
+        files.commit()
+    written(*paths.values(), what="plot written to")
+    if not all(c.ok for c in results.values()):
+        raise SystemExit(1)
