@@ -98,3 +98,7 @@ class SweepInterrupted(KeyboardInterrupt):
     def __init__(self, result: Any):
         super().__init__(f"{result.finished} of {len(result.table.rows)} runs finished")
         self.result = result
+
+
+class AircraftError(Kss747Error):
+    """The flight model could not be loaded, trimmed or flown as asked."""

@@ -290,7 +290,7 @@ def test_cache_is_keyed_by_every_parameter(tmp_cache, monkeypatch):
     assert k != cache.cache_key("turbulence", 100, {**p, "model": "tustin"})
     assert k != cache.cache_key("turbulence", 101, p)
     assert k != cache.cache_key("roll", 100, p)
-    monkeypatch.setattr(cache.jsbsim, "__version__", "1.3.99")
+    monkeypatch.setattr(cache, "JSBSIM_VERSION", "1.3.99")
     assert k != cache.cache_key("turbulence", 100, p)
     monkeypatch.undo()
     monkeypatch.setattr(cache, "CODE_VERSION", cache.CODE_VERSION + 1)

@@ -4,6 +4,8 @@ edge; the graph must have no cycle."""
 from __future__ import annotations
 
 import ast
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -111,3 +113,16 @@ def test_no_import_cycles():
     graph = {name: imported_modules(name, path, modules) for name, path in modules.items()}
     cycles = find_cycles(graph)
     assert not cycles, "import cycles: " + "; ".join(" -> ".join(c) for c in cycles)
+
+
+def test_jsbsim_is_imported_only_to_fly_a_flown_scenario():
+    """Issue 20 point 3: ``import kss747.harness`` and a kinematic flight leave JSBSim out (the
+    catalog names the flown scenarios without it); flying a flown scenario brings it in. The
+    flight cache keys on the jsbsim version read without importing it."""
+    script = ("import sys\nfrom kss747 import cli, harness\nharness.fly('aileron-step', 1)\n"
+              "print('jsbsim' in sys.modules)\n"
+              "from kss747.aircraft import cache\nimport jsbsim\n"
+              "print(cache.JSBSIM_VERSION == jsbsim.__version__)\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=600, check=True)
+    assert done.stdout.split() == ["False", "True"], done.stderr

@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from kss747 import catalog, harness, scenario_params
 from kss747.aircraft import FLOWN, turbulence
-from kss747.aircraft.flown import SEED, SEVERITY, TURBULENCE_PARAMETERS
+from kss747.aircraft.plans import SEED, SEVERITY, TURBULENCE_PARAMETERS
 from kss747.cli import main
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError, ParameterError
 

@@ -24,6 +24,7 @@ entry written is followed by ``sigma2.cache_entries.evict`` down to ``limit()``.
 from __future__ import annotations
 
 import hashlib
+import importlib.metadata
 import io
 import json
 import os
@@ -33,7 +34,6 @@ import zipfile
 from pathlib import Path
 from typing import Mapping
 
-import jsbsim
 import numpy as np
 from numpy.lib import format as npy
 
@@ -44,6 +44,8 @@ from kss747.scenarios import History, check_history
 from sigma2 import cache_entries, files
 from sigma2.errors import CacheWarning, SettingError, SourceError, UntrustedCache
 
+JSBSIM_VERSION = importlib.metadata.version("jsbsim")
+"""The installed jsbsim's version (its ``__version__``), read without importing JSBSim."""
 CODE_VERSION = 4
 """Bump when the pilot scripts, the sampling rule or the derived inputs change."""
 ENTRY_FORMAT = 2
@@ -76,7 +78,7 @@ def cache_key(name: str, frames: int, params: Mapping[str, object]) -> str:
     """The key of a flight: the scenario, its frame count (the duration), every parameter, the
     jsbsim version, ``CODE_VERSION`` and ``ENTRY_FORMAT``."""
     text = json.dumps({"scenario": name, "frames": frames, "params": dict(params),
-                       "jsbsim": jsbsim.__version__, "code": CODE_VERSION,
+                       "jsbsim": JSBSIM_VERSION, "code": CODE_VERSION,
                        "format": ENTRY_FORMAT}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 

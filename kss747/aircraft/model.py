@@ -19,15 +19,16 @@ import contextlib
 import os
 import sys
 from dataclasses import dataclass
-from typing import Callable, Iterator, Mapping
+from typing import Iterator, Mapping
 
 import jsbsim
 import numpy as np
 
 from kss747.aircraft import loading, recorder, variant
+from kss747.aircraft.plans import Trim
 from kss747.aircraft.progress import Progress
 from kss747.aircraft.recorder import CHANNELS, STEPS_PER_FRAME
-from kss747.errors import Kss747Error
+from kss747.errors import AircraftError
 
 MODEL = f"{variant.NAME} (JSBSim's aircraft/B747, our loadings and systems)"
 """The JSBSim aircraft flown (``kss747.aircraft.variant``)."""
@@ -44,10 +45,6 @@ PROGRESS_FRAMES = 200
 def weight_direction(theta, phi):
     """W_b / W, the weight's body-axis components per unit weight (eq. 4.2; Euler angles rad)."""
     return (-np.sin(theta), np.cos(theta) * np.sin(phi), np.cos(theta) * np.cos(phi))
-
-
-class AircraftError(Kss747Error):
-    """The flight model could not be loaded, trimmed or flown as asked."""
 
 
 @contextlib.contextmanager
@@ -67,26 +64,6 @@ def _quiet() -> Iterator[None]:
         os.dup2(saved, 1)
         os.close(saved)
         os.close(null)
-
-
-@dataclass(frozen=True)
-class Trim:
-    """An initial condition: ``ic/...`` properties, controls set before trimming, trim mode.
-
-    ``mode`` is JSBSim's trim type (1 = full longitudinal, 2 = ground, 5 = turn) or None for no
-    trim (the state of the ICs as given).
-    """
-
-    ic: Mapping[str, float]
-    controls: Mapping[str, float]
-    mode: int | None
-    settle_s: float = 0.0                   # s flown with the trim controls before t = 0
-
-    def describe(self) -> str:
-        ic = ", ".join(f"{k.removeprefix('ic/')}={v:g}" for k, v in self.ic.items())
-        ctl = ", ".join(f"{k.removeprefix('fcs/')}={v:g}" for k, v in self.controls.items())
-        how = "untrimmed" if self.mode is None else f"do_trim({self.mode})"
-        return f"{ic}; {ctl}; {how}"
 
 
 @dataclass

@@ -28,7 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from kss747.aircraft import SECONDS, flown
+from kss747.aircraft import SECONDS, flown, plans
 from kss747.aircraft.model import DT, Flight
 
 HERE = Path(__file__).resolve().parents[2]
@@ -61,7 +61,7 @@ def flown_in(tree: Path, name: str, seconds: float) -> tuple[float, float]:
 
 def jsbsim_alone(name: str, seconds: float) -> float:
     t = time.perf_counter()
-    plan = flown._plan(name, {})
+    plan = plans.plan_of(name, {})
     flight = Flight(plan.seed)
     flight.start(plan.trim, plan.load, plan.settings)
     run = flight.fdm.run

@@ -43,10 +43,10 @@ def _start(mode: str, name: str):
     """The JSBSim session of ``mode`` for scenario ``name``, ready to step."""
     import jsbsim
 
-    from kss747.aircraft import flown, pilots
+    from kss747.aircraft import pilots, plans
     from kss747.aircraft.model import DT, Flight, _quiet
 
-    plan = flown._plan(name, {})
+    plan = plans.plan_of(name, {})
     if mode == "stock":
         with _quiet():
             fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
