@@ -34,6 +34,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from kss747.errors import Kss747Error
+from kss747.flight import cab_specific_force
 from kss747.frame import FRAME_S
 
 SOURCE_COMMANDED = "commanded"
@@ -100,7 +101,6 @@ CAB_WORDS = ("MXMDD", "MYMDD", "MZMDD", "MYAWSM", "MPITCHSM", "MROLLSM")
 def cab(si: Mapping[str, np.ndarray]) -> Cues:
     """The simulator cab's cues from recorded SI words (``Flight.si``, or a reference model's
     outputs by the same symbols): the commanded motion (module docstring)."""
-    from kss747.harness import cab_specific_force
     missing = [w for w in CAB_WORDS if w not in si]
     if missing:
         raise CueError(f"the cab's cues need {', '.join(missing)}")

@@ -33,6 +33,8 @@ from kss747 import base, checks, motout
 from kss747 import motout_accuracy as MA
 from kss747 import platform as pf
 from kss747 import variables as V
+from kss747.cues import backward_difference
+from kss747.flight import Flight
 from kss747.frame import FRAME_S
 
 UNCOMPENSATED = (("MXM", "MXL"), ("MYM", "MYL"), ("MZM", "MZL"), ("MYAWSM", "MYAWSL"),
@@ -60,7 +62,6 @@ def cab_response(omega, kind: str, act: base.Actuator | None = None) -> np.ndarr
     b = ``cues.backward_difference`` (the achieved specific force is a frame's mean acceleration,
     b divided out; the commanded one the program's acceleration word, D^2 x_m; a tilt's gravity
     term, which the position carries, is left out)."""
-    from kss747.cues import backward_difference
     if kind not in ("rate", "force"):
         raise ValueError(f"kind must be 'rate' or 'force', got {kind!r}")
     act = act or base.actuator()
@@ -139,7 +140,6 @@ def check(flight, looky_lsb: float) -> dict[str, Axis]:
     """{axis: ``Axis``} for the pose axes of ``flight`` (a ``harness.Flight``) over its linear
     frames, against the theory of the base derived from the lead constants (``base.actuator``);
     ``looky_lsb``: LOOKY's error for MOTOUT's bound (``compare.looky_error_lsb``)."""
-    from kss747.harness import Flight
     checks.instance(flight, Flight, "flight")
     checks.real(looky_lsb, "looky_lsb")
     act = base.actuator(flight.geometry)
