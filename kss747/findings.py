@@ -27,7 +27,7 @@ import dataclasses
 
 import numpy as np
 
-from kss747 import catalog, compare, harness, washout
+from kss747 import catalog, compare, departures, harness, washout
 from kss747 import reference as ref
 from kss747 import variables as V
 from kss747.frame import FRAME_S
@@ -49,7 +49,7 @@ def lateral_cue(seconds: float = 60.0) -> dict[str, tuple[float, float]]:
     words = compare.scenario_words(catalog.get("aileron-step"), seconds)
     si, flags = compare.written_inputs(words)
     image = harness.build_image()
-    every = compare.program_choices(ref.table2_constants(image.memory, image.symbols))
+    every = departures.program_choices(ref.table2_constants(image.memory, image.symbols))
     written = washout.run(si, flags)
     out = {"program (emulator)": _cue(harness.fly("aileron-step", seconds).si, ROLL_WINDOW),
            "as written": _cue(written, ROLL_WINDOW)}

@@ -41,7 +41,7 @@ G = 9.81
 @dataclass(frozen=True)
 class Choices:
     """The coefficients and rules where the 1975 program departs from the report's equations.
-    The defaults are the report's; ``kss747.compare.program_choices`` gives the program's, so
+    The defaults are the report's; ``kss747.departures.program_choices`` gives the program's, so
     that each departure's effect can be measured alone (docs/DEVIATIONS.md)."""
 
     g_x: float = G                 # (6.3): - g theta_lp in x''_b1 (program: BXDD - BPITCHM)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import catalog, compare, cues
+from kss747 import catalog, compare, compare_bounds, cues, departures
 from kss747 import reference as ref
 from kss747.cli import main
 from kss747.harness import build_image
@@ -41,17 +41,17 @@ def test_every_variable_within_its_bound(result):
 def test_high_pass_dc_gain_is_one_over_kr2(k):
     """KSS-SYSTEM.md: a constant bias in the roll high-pass (a floored MUL at Part 1 line 220)
     reaches MROLLM with the DC gain 1 / KR2 ~ 72 - computed from the coefficients."""
-    g = compare.gains(k)
+    g = compare_bounds.gains(k)
     gain = g.at(10**9)[1][g.rows.index("MROLLM"), g.cols.index("MROLLDD.2")]
     assert abs(gain) == pytest.approx(1 / (k["KR2"] / 2), rel=1e-3)
     assert 70 < abs(gain) < 74
 
 
 def test_tail_of_the_slow_washout_is_summed_right(k):
-    """compare.FAST_FRAMES + the signed tail against the impulse response summed term by term
+    """compare_bounds.FAST_FRAMES + the signed tail against the impulse response summed term by term
     over 40,000 frames (2000 s, ten 200-s washout time constants) for the slowest modes."""
-    g = compare.gains(k)
-    (a, b, c, d), nodes, rows, _ = compare._linearise(k)
+    g = compare_bounds.gains(k)
+    (a, b, c, d), nodes, rows, _ = compare_bounds._linearise(k)
     cols = [list(nodes).index(n) for n in ("MPITCHSD.1", "MROLLSM", "MYAWSD.1")]
     r = [rows.index(n) for n in ("MPITCHSM", "MROLLC", "MYAWC")]
     m, l1 = b[:, cols], np.abs(d[np.ix_(r, cols)])
@@ -128,8 +128,8 @@ def test_an_input_beyond_the_rescale_wraps():
     image = build_image()
     limits = variables.program_limits(image.memory, image.symbols)
     with pytest.raises(variables.InputRangeError, match="MFXWB"):
-        variables.to_words("MFXWB", [compare.WRAP_PEAK_G], limit=limits["MFXWB"])
-    c = compare.wrap_demo(20.0)
+        variables.to_words("MFXWB", [departures.WRAP_PEAK_G], limit=limits["MFXWB"])
+    c = departures.wrap_demo(20.0)
     model, machine = c.programmed.lsb("UWD"), c.emulator["UWD"]
     first = int(np.argmax(model > 32767))
     assert first > 0 and np.all(np.abs(machine[:first] - model[:first]) <= 1)
@@ -142,7 +142,7 @@ def test_an_input_beyond_the_rescale_wraps():
 
 @pytest.mark.parametrize("name", ["aileron-step", "liftoff", "turn"])
 def test_departures_account_for_the_difference(name):
-    """docs/DEVIATIONS.md: the as-written model with every departure of compare.DEPARTURES
+    """docs/DEVIATIONS.md: the as-written model with every departure of departures.DEPARTURES
     set to the program's choice (from the constants) reproduces the as-programmed model with
     Table 2 constants to within 1% of each command's peak: what remains is the integration
     order alone, so the list of departures is complete."""
@@ -150,9 +150,9 @@ def test_departures_account_for_the_difference(name):
     image = build_image()
     k2 = ref.table2_constants(image.memory, image.symbols)
     words = compare.scenario_words(catalog.get(name), SECONDS)
-    written = washout.run(*compare.written_inputs(words), compare.program_choices(k2))
+    written = washout.run(*compare.written_inputs(words), departures.program_choices(k2))
     programmed = ref.run(words, k2)
-    for c in compare.COMMANDS:
+    for c in departures.COMMANDS:
         p = programmed.values[c] * variables.VARIABLES[c].scale
         if np.max(np.abs(p)) > 0:
             assert np.max(np.abs(p - written[c])) <= 0.01 * np.max(np.abs(p)), c
@@ -165,7 +165,7 @@ def test_departures_table():
                                   "--seconds", "20"])
     assert r.exit_code == 0, r.output
     lines = r.output.strip().splitlines()
-    assert len(lines) == 2 + len(compare.DEPARTURES) + len(compare.RESIDUALS)
+    assert len(lines) == 2 + len(departures.DEPARTURES) + len(departures.RESIDUALS)
     kx1 = next(line for line in lines if line.startswith("| KX1"))
     cells = [c.strip() for c in kx1.strip("|").split("|")]
     assert cells[1].endswith("(liftoff)") and float(cells[1].split()[0]) > 0.01

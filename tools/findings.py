@@ -6,7 +6,7 @@ as-programmed panels of an hour of aileron-step: where they part at the washout'
 """
 import sys
 
-from kss747 import catalog, compare, findings
+from kss747 import catalog, compare, compare_report, findings
 
 
 def main() -> None:
@@ -21,7 +21,7 @@ def main() -> None:
         print(f"  {key:32s} {value:+.4g}")
     if "--plot" in sys.argv:
         c = compare.compare_scenario(catalog.get("aileron-step"), 3600.0)
-        compare.plot(c, "docs/compare-washout-stop.png", symbols=["MPITCHSM", "MROLLSM",
+        compare_report.plot(c, "docs/compare-washout-stop.png", symbols=["MPITCHSM", "MROLLSM",
                                                                   "MPITCHC", "MROLLC"])
         print("written docs/compare-washout-stop.png")
 

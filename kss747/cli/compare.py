@@ -6,7 +6,8 @@ from pathlib import Path
 
 import click
 
-from kss747 import catalog, compare
+from kss747 import catalog, compare, compare_report
+from kss747 import departures as program_departures
 from kss747.cli.common import (
     PARAM,
     configured,
@@ -52,7 +53,8 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
         if as_json or plot_dir:
             raise click.UsageError("--departures prints a Markdown table; it takes neither "
                                    "--json nor --plot")
-        click.echo(compare.departures_markdown(compare.departures(scenarios, seconds)))
+        effects = program_departures.departures(scenarios, seconds)
+        click.echo(program_departures.departures_markdown(effects))
         return
     paths = {}
     if plot_dir:
@@ -64,12 +66,12 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                  catalog.scenario_files(names)) as files:
         results = {s.name: compare.compare_scenario(s, seconds) for s in scenarios}
         for name, path in paths.items():
-            compare.plot(results[name], path, write=files.write)
+            compare_report.plot(results[name], path, write=files.write)
         say = echo_for(files)
         if as_json:
-            say(json.dumps(compare.as_json(results), indent=1))
+            say(json.dumps(compare_report.as_json(results), indent=1))
         else:
-            say("\n\n".join(compare.table(c) for c in results.values()))
+            say("\n\n".join(compare_report.table(c) for c in results.values()))
             bad = [n for n, c in results.items() if not c.ok]
             say(f"\n{len(results)} scenario(s), {sum(len(c.t) for c in results.values())} "
                 f"frames: " + (f"NOT within the bounds: {', '.join(bad)}" if bad else

@@ -14,7 +14,7 @@ import argparse
 import statistics
 import time
 
-from kss747 import catalog, compare, harness, washout
+from kss747 import catalog, compare, compare_report, harness, washout
 from kss747 import reference as ref
 
 
@@ -38,7 +38,7 @@ def parts(name: str, seconds: float) -> dict[str, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--seconds", type=float, default=compare.DEFAULT_SECONDS)
+    ap.add_argument("--seconds", type=float, default=compare_report.DEFAULT_SECONDS)
     args = ap.parse_args()
     start = time.perf_counter()
     compare.compare_scenario(catalog.get("aileron-step"), args.seconds)
@@ -50,7 +50,7 @@ def main() -> None:
     totals = []
     for _ in range(args.repeats):
         start = time.perf_counter()
-        compare.compare_all(catalog.names(), args.seconds)
+        compare_report.compare_all(catalog.names(), args.seconds)
         totals.append(time.perf_counter() - start)
     print(f"all {len(catalog.names())} scenarios x {args.seconds:g} s: median "
           f"{statistics.median(totals):.2f} s (of {args.repeats})")
