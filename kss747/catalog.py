@@ -6,8 +6,9 @@ import os
 
 from kss747 import checks
 from kss747.aircraft import FLOWN
+from kss747.kinematic_scenarios import KINEMATIC
 from kss747.scenario_files import file_scenario
-from kss747.scenarios import KINEMATIC, Scenario, ScenarioError
+from kss747.scenarios import Scenario, ScenarioError
 
 DEFAULT = "takeoff"
 """The main job's scenario (``kss747 fly`` without --scenario)."""

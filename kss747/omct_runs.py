@@ -26,11 +26,11 @@ from typing import Mapping
 
 import numpy as np
 
-from kss747 import cues, harness
+from kss747 import cues, dec_constants, harness, washout
+from kss747 import kinematics as KM
 from kss747 import reference as ref
 from kss747 import scenarios as S
 from kss747 import variables as V
-from kss747 import washout
 from kss747.frame import FRAME_S
 from kss747.platform import rotation_matrices
 
@@ -102,10 +102,10 @@ def sine(t: np.ndarray, p: Plan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             a * (wdd * sn + 2 * wd * om * cs - w * om * om * sn))
 
 
-def motion(p: Plan) -> S.Motion:
+def motion(p: Plan) -> KM.Motion:
     """The test's rigid-body motion of the c.g. at the frames (``scenarios.Motion``)."""
-    t = S.fine_times(p.seconds)
-    tf = S.at_frames(t)
+    t = KM.fine_times(p.seconds)
+    tf = KM.at_frames(t)
     n = len(tf)
     euler, euler_d, euler_dd = (np.zeros((3, n)) for _ in range(3))
     acc = np.zeros((3, n))
@@ -114,23 +114,23 @@ def motion(p: Plan) -> S.Motion:
     axis = AXES[p.motion]
     if p.motion in ROTATIONS:
         euler[axis], euler_d[axis], euler_dd[axis] = sine(tf, p)
-        rates, rates_d = S.body_rates(euler, euler_d, euler_dd)
+        rates, rates_d = KM.body_rates(euler, euler_d, euler_dd)
         rot = rotation_matrices(euler[2], euler[1], euler[0])          # body -> earth
-        arm = np.array([S.CENTROID_X, 0.0, 0.0])
+        arm = np.array([KM.CENTROID_X, 0.0, 0.0])
         spin = np.cross(rates.T, arm)                                   # omega x r
         centripetal = np.cross(rates.T, spin) + np.cross(rates_d.T, arm)
         vel -= np.einsum("nij,nj->in", rot, spin)
         acc = -np.einsum("nij,nj->in", rot, centripetal)
     else:
         fine = sine(t, p)[0]
-        acc[axis] = S.at_frames(fine)
-        vel[axis] += S.at_frames(S.integral(fine, t))
-    return S.Motion(tf, euler, euler_d, euler_dd, vel, acc, np.zeros(n, bool))
+        acc[axis] = KM.at_frames(fine)
+        vel[axis] += KM.at_frames(KM.integral(fine, t))
+    return KM.Motion(tf, euler, euler_d, euler_dd, vel, acc, np.zeros(n, bool))
 
 
 def scenario(p: Plan) -> S.Scenario:
     """The run as a kinematic scenario of ``p.seconds``."""
-    history = S.derive_frames(motion(p), meta={"scenario": p.name, "omega": p.omega,
+    history = KM.derive_frames(motion(p), meta={"scenario": p.name, "omega": p.omega,
                                                 "amplitude": p.amplitude})
     return S.Scenario(p.name, f"OMCT {p.motion} at {p.omega:.3f} rad/s",
                       lambda seconds: S.first_frames(history, seconds))
@@ -160,7 +160,7 @@ def programmed(word_sets: list[np.ndarray], image=None) -> list[cues.Cues]:
     order): one frame loop whose every value is an array over the runs (lanes). The runs must
     share their discrete inputs frame by frame (shorter ones are padded with their last row)."""
     image = image or harness.build_image()
-    k = ref.program_constants(image.memory, image.symbols)
+    k = dec_constants.program_constants(image.memory, image.symbols)
     frames = [len(w) for w in word_sets]
     n = max(frames)
     padded = np.stack([np.concatenate([w, np.repeat(w[-1:], n - len(w), axis=0)])

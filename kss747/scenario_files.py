@@ -18,9 +18,19 @@ import numpy as np
 
 from kss747 import checks
 from kss747.frame import FRAME_S
+from kss747.kinematics import wind_to_body
 from kss747.npzfile import read_npz
-from kss747.scenarios import (AIRCRAFT_KEYS, DISCRETES, INPUT_SYMBOLS, TIME_TOLERANCE_S, History,
-                              Scenario, ScenarioError, first_frames, frame_times, wind_to_body)
+from kss747.scenarios import (
+    AIRCRAFT_KEYS,
+    DISCRETES,
+    INPUT_SYMBOLS,
+    TIME_TOLERANCE_S,
+    History,
+    Scenario,
+    ScenarioError,
+    first_frames,
+    frame_times,
+)
 from kss747.variables import G
 from sigma2 import files
 from sigma2.errors import SourceError

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from kss747.scenarios import CENTROID_X
+from kss747.kinematics import CENTROID_X
 
 
 def specific_force(f_cg, rates, rates_dot, arm_x: float = CENTROID_X):
