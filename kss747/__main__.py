@@ -12,7 +12,7 @@ from kss747 import interrupts
 def run() -> None:
     signal.signal(signal.SIGINT, interrupts.stop_once)
     try:
-        from kss747.cli import main
+        from kss747.cli import main  # deferred: Ctrl-C is handled while it imports
     except KeyboardInterrupt:
         given = sys.argv[1:2]
         command = given[0] if given and given[0].isalpha() else None

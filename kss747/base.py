@@ -33,6 +33,8 @@ from importlib import resources
 
 import numpy as np
 from numba import njit
+from scipy.linalg import expm
+from scipy.optimize import linprog
 
 from kss747 import checks
 from kss747 import platform as pf
@@ -124,7 +126,6 @@ def respond(commands, act: Actuator, start=None, substeps: int = SUBSTEPS) -> Re
 def transition(act: Actuator, h: float) -> tuple[np.ndarray, np.ndarray]:
     """The exact step of the unlimited actuator over ``h`` s with the command held: (Phi (2, 2),
     Gamma (2,)), [l, l'] -> Phi [l, l'] + Gamma u."""
-    from scipy.linalg import expm
     m = np.zeros((3, 3))
     m[:2, :2] = [[0.0, 1.0], [-1 / act.a, -act.b / act.a]]
     m[1, 2] = 1 / act.a
@@ -175,8 +176,6 @@ def worst_overshoot(act: Actuator, frames: int = 80) -> float:
     words MOTOUT's speed limit allows) and holds within the bound: a linear programme (scipy's
     ``linprog``) over ``frames`` frames from rest, the excursion taken at ten instants of the
     last frame."""
-    from scipy.linalg import expm
-    from scipy.optimize import linprog
     ac = np.array([[0.0, 1.0], [-1 / act.a, -act.b / act.a]])
     bc = np.array([0.0, 1 / act.a])
     def step(t):

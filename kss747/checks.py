@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import functools
 
+import numpy as np
+
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError
 from sigma2 import checks as rules
 from sigma2.errors import ArgumentError, ArgumentTypeError
@@ -43,7 +45,6 @@ def optional(value, check, *args):
 def finite_frames(values, what: str, columns: int = 6):
     """``values`` as finite float64 [frames, ``columns``] (poses, leg lengths), at least one
     frame."""
-    import numpy as np
     array = reals(values, what, 2)
     if array.shape[1:] != (columns,) or not len(array):
         raise Kss747ArgumentError(f"{what} must be numbers [frames, {columns}], not shape "

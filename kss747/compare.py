@@ -29,11 +29,21 @@ from typing import Mapping
 
 import numpy as np
 
-from kss747 import checks, cues, harness, perception, scenario_params, variables, washout
+from kss747 import (
+    checks,
+    cues,
+    dec_constants,
+    harness,
+    perception,
+    scenario_params,
+    variables,
+    washout,
+)
 from kss747 import reference as ref
 from kss747.compare_bounds import bounds, looky_error_lsb
 from kss747.scenarios import Scenario, check_seconds
 from sigma2.errors import Sigma2Error
+
 
 # ------------------------------------------------------------------ the machine
 def emulator_words(recorded: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -101,7 +111,7 @@ class ScenarioComparison:
     t: np.ndarray
     rows: dict[str, Row]
     emulator: dict[str, np.ndarray]       # signed words per frame
-    programmed: ref.Run                   # fraction units
+    programmed: ref.ModelRun                   # fraction units
     written: dict[str, np.ndarray]        # SI
     perceived: object = None              # kss747.perception.Assessment of the flight, or None
     cue_errors: Mapping[str, float] = field(default_factory=dict)   # cues.cue_errors
@@ -146,7 +156,7 @@ def compare_words(name: str, words: Mapping[str, np.ndarray], image=None,
     ``emulator``: the machine's words on these inputs (``emulator_words`` of a flight), else
     ``emulate(words, image)``."""
     image = image or harness.build_image()
-    k = ref.program_constants(image.memory, image.symbols)
+    k = dec_constants.program_constants(image.memory, image.symbols)
     programmed = ref.run(words, k)
     emulator = emulate(words, image) if emulator is None else emulator
     written = washout.run(*written_inputs(words))

@@ -123,7 +123,7 @@ KIND_ERRORS = {"floor": (1.0, 0.0), "trunc": (0.0, 1.0)}
 """Error sizes (one-sided, symmetric) in LSB per node kind; "looky" is measured per image."""
 
 
-def _extras(g: Gains, run: ref.Run, bound: Mapping[str, float]) -> dict[str, float]:
+def _extras(g: Gains, run: ref.ModelRun, bound: Mapping[str, float]) -> dict[str, float]:
     """Per active product / DIV / trig node of ``run``: the first-order error (LSB) its
     operands' bounds bring along the trajectory beyond the linearisation about rest."""
     out = {}
@@ -150,7 +150,7 @@ def _extras(g: Gains, run: ref.Run, bound: Mapping[str, float]) -> dict[str, flo
     return out
 
 
-def bounds(run: ref.Run, constants: Mapping[str, float], looky_lsb: float) -> dict[str, float]:
+def bounds(run: ref.ModelRun, constants: Mapping[str, float], looky_lsb: float) -> dict[str, float]:
     """The derived bound (LSB of its word) of |emulator - as-programmed| for every variable of
     ``run``, given LOOKY's measured maximum error ``looky_lsb`` (LSB)."""
     g = gains(constants)

@@ -8,12 +8,18 @@ from typing import Mapping
 
 import numpy as np
 
-from kss747 import catalog, harness, variables, washout
+from kss747 import catalog, dec_constants, harness, variables, washout
 from kss747 import reference as ref
-from kss747.compare import (ScenarioComparison, compare_words, scenario_words, word_lsb,
-                            written_inputs)
+from kss747.compare import (
+    ScenarioComparison,
+    compare_words,
+    scenario_words,
+    word_lsb,
+    written_inputs,
+)
 from kss747.compare_report import DEFAULT_SECONDS
 from kss747.scenarios import Scenario
+
 
 def program_choices(constants: Mapping[str, float]):
     """The program's departures from the report as ``washout.Choices``, every coefficient from
@@ -34,7 +40,7 @@ def program_choices(constants: Mapping[str, float]):
         y_error_gain=s["MYDD"] / s["MROLLM"] * k["KY1"] / 2,            # P1 307-310
         roll_hp_share=word_lsb("SROLLDD") / word_lsb("MROLLDD"),            # P2 47-63
         zb_in_xy=False,                                                 # P2 367-427
-        hold_frames=1 - int(k[ref.HOLD_WORD]),                          # P1 141-155
+        hold_frames=1 - int(k[dec_constants.HOLD_WORD]),                          # P1 141-155
         hold_at_start=True,                                             # LTCNDT DATA 0
         ground_speed_zero=True)                                         # P1 54-59
 
@@ -75,8 +81,8 @@ def departures(scenarios, seconds: float = DEFAULT_SECONDS) -> dict[str, dict[st
     as-written model."""
 
     image = harness.build_image()
-    k = ref.program_constants(image.memory, image.symbols)
-    k2 = ref.table2_constants(image.memory, image.symbols)
+    k = dec_constants.program_constants(image.memory, image.symbols)
+    k2 = dec_constants.table2_constants(image.memory, image.symbols)
     every = program_choices(k2)
     out = {key: {c: (0.0, "") for c in COMMANDS}
            for key in [d[0] for d in DEPARTURES] + [r[0] for r in RESIDUALS]}

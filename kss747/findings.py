@@ -27,7 +27,7 @@ import dataclasses
 
 import numpy as np
 
-from kss747 import catalog, compare, departures, harness, washout
+from kss747 import catalog, compare, dec_constants, departures, harness, washout
 from kss747 import reference as ref
 from kss747 import variables as V
 from kss747.frame import FRAME_S
@@ -49,7 +49,7 @@ def lateral_cue(seconds: float = 60.0) -> dict[str, tuple[float, float]]:
     words = compare.scenario_words(catalog.get("aileron-step"), seconds)
     si, flags = compare.written_inputs(words)
     image = harness.build_image()
-    every = departures.program_choices(ref.table2_constants(image.memory, image.symbols))
+    every = departures.program_choices(dec_constants.table2_constants(image.memory, image.symbols))
     written = washout.run(si, flags)
     out = {"program (emulator)": _cue(harness.fly("aileron-step", seconds).si, ROLL_WINDOW),
            "as written": _cue(written, ROLL_WINDOW)}
@@ -79,7 +79,8 @@ def dead_zone_words(constant: str = "KP24") -> int:
     """The largest positive angle word whose washout product is 0: MUL leaves in E the high half
     of the 32-bit product, 0 while angle word x constant word < 2^16."""
     image = harness.build_image()
-    word = round(ref.program_constants(image.memory, image.symbols)[constant] * V.WORD_STEPS)
+    k = dec_constants.program_constants(image.memory, image.symbols)
+    word = round(k[constant] * V.WORD_STEPS)
     return (2 * V.WORD_STEPS - 1) // word
 
 
@@ -115,7 +116,7 @@ def return_to_ground(seconds: float = 120.0, at: float = 60.0) -> dict[str, floa
     f = harness.fly(name, seconds)
     words = compare.scenario_words(catalog.get(name), seconds)
     image = harness.build_image()
-    p = ref.run(words, ref.program_constants(image.memory, image.symbols))
+    p = ref.run(words, dec_constants.program_constants(image.memory, image.symbols))
     w = washout.run(*compare.written_inputs(words))
     k = int(round(at / FRAME_S))
     out = {"release_s": release * FRAME_S}

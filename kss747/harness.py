@@ -21,8 +21,15 @@ from kss747 import platform as pf
 from kss747 import variables as V
 from kss747.flight import Flight, cab_specific_force, motion_poses
 from kss747.flight_files import columns, csv_text, metadata, npz_bytes
-from kss747.image import (ASM_DIR, PLACEMENTS, KssImage, build_image, link_sources,
-                          source_files, symbol_addresses)
+from kss747.image import (
+    ASM_DIR,
+    PLACEMENTS,
+    KssImage,
+    build_image,
+    link_sources,
+    source_files,
+    symbol_addresses,
+)
 from kss747.scenarios import History, Scenario, check_history, check_seconds, frame_times
 from sigma2 import Machine
 from sigma2.errors import MachineFault
@@ -176,7 +183,7 @@ def _engine(machine: Machine, fast: bool) -> str:
     flight went past the machine's ``translate_after`` instructions."""
     if not fast:
         return "reference"
-    from sigma2 import tiers        # deferred: numba is imported only for a fast flight
+    from sigma2 import tiers  # deferred: numba is imported only for a fast flight
     return "translated" if tiers.ran_translated(machine) else "fast"
 
 

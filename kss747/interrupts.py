@@ -19,7 +19,6 @@ import signal
 import threading
 from typing import Iterator
 
-
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT), as shells report it (``sigma2 run`` too)."""
 

@@ -38,6 +38,8 @@ from kss747 import variables as V
 from kss747.errors import GeometryError, Kss747ArgumentError, Kss747ArgumentTypeError
 from kss747.frame import FRAME_S
 from kss747.platform import Geometry, default_geometry
+from sigma2 import Machine
+from sigma2.frames import run_frames
 
 MARGIN = 0.03
 """m: the soft stops lie this far inside the stroke ends. The largest overshoot of the base's
@@ -248,8 +250,6 @@ def run_block(block, image, *, fast: bool = True) -> tuple[np.ndarray, np.ndarra
     one machine loaded with ``image`` (a ``harness.KssImage``), MOTOUT returning to a ``B $``
     at ``HALT_AT`` each time. Returns (MLEG1..6, MLEGR1..6) as signed int64[F, 6] words after
     each call: the limits carry over from call to call as from frame to frame."""
-    from sigma2 import Machine
-    from sigma2.frames import run_frames
     checks.flag(fast, "fast")
     words = checks.word_array(block, "block")
     if words.ndim != 2 or words.shape[1] != 6:

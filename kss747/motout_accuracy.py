@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kss747 import motout
+from kss747 import checks, compare, motout
 from kss747 import platform as pf
 from kss747 import variables as V
 from kss747.errors import Kss747ArgumentError
@@ -162,7 +162,6 @@ def measure(block, out, raw, geometry: pf.Geometry | None = None,
     packaged base) with the constants it gives (``motout.constants``: a wrong word in the image
     is an error, not a wider bound); ``looky_lsb`` defaults to ``compare.looky_error_lsb()``
     (LOOKY swept on the machine)."""
-    from kss747 import checks, compare
     geometry = checks.optional(geometry, checks.instance, pf.Geometry, "geometry") or \
         pf.default_geometry()
     block = checks.word_array(block, "block")

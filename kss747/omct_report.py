@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kss747 import omct, omct_analytic
+from kss747 import omct, omct_analytic, plots
 from kss747.omct import TESTS, Result
 
 QUANT_FLAG = (0.01, 1.0)
@@ -166,7 +166,6 @@ def plot(result: Result, paths: dict[int, str], write=None) -> None:
     """A Bode plot per test (``kss747.plots.plot_bode``): the four models, the analytic
     as-written response at 20 Hz and the report's continuous transfer functions; each file
     by ``write(path, data)`` if given (a command's ``OutputSet.write``)."""
-    from kss747 import plots
     w = np.array(result.frequencies)
     for n, path in paths.items():
         t = TESTS[n]

@@ -17,14 +17,13 @@ drops bits, so that ``kss747.compare`` can derive the bound of every variable fr
 """
 from __future__ import annotations
 
-import json
-import math
 from dataclasses import dataclass, field
-from importlib import resources
 from typing import Mapping
 
 import numpy as np
 
+from kss747 import variables
+from kss747.dec_constants import HOLD_WORD
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 from kss747.variables import INPUTS, WORD_STEPS, signed, variable
@@ -38,19 +37,6 @@ ANALOG_INPUTS = tuple(s for s in INPUT_WORDS if variable(s).kind == "fraction")
 """Input words the programs read as fractions (UWD..WBD are written by LOOP1 before any read)."""
 DISCRETE_INPUTS = tuple(s for s in INPUT_WORDS if variable(s).kind != "fraction")
 """Words read as bit patterns: on-ground sign, ground speed zero, freeze bits 0880, bit 12."""
-
-CONSTANTS = (
-    "KXU1", "KYV1", "KZW1", "KUBBD", "KVBBD", "KWBBD1", "KWBBD2", "KUBC", "KVBC", "KWBC",
-    "KX11", "KP1", "KP2", "KP13", "KP14", "KP15", "KP16", "KY10", "KY11", "KR12", "KR14",
-    "KR15", "KR16", "KR28", "KJ1", "KJ2", "KX1", "KY1", "KZ2", "KP3", "KP4", "KR1", "KR2",
-    "KR3", "KR4", "KJ3", "KJ4", "KR13", "KR17", "KR18", "KP17", "KP18", "KX12", "KX13",
-    "KY12", "KY13", "KZ3", "KZ4", "KX16", "KX17", "KP20", "KP25", "KR24", "KJ9", "KY16",
-    "KY17", "KP24", "KR23", "KJ11", "KP19", "KR19", "KJ5", "KR20", "KJ6", "KX14", "KX15",
-    "KX18", "KX19", "KY14", "KY15", "KY18", "KY19", "KZ5", "KZ6", "KZ8", "KZ9",
-)
-"""Every DEC constant the two programs multiply by, by the name the listing uses at the MUL."""
-HOLD_WORD = "20ITERS"
-"""DATA -20 (Part 1 line 374): the hold counter's start value."""
 
 ACCUMULATORS = (
     ("MPITCHDM", "MPITCHDL"), ("MPITCHM", "MPITCHL"), ("MROLLDM", "MROLLDL"),
@@ -93,54 +79,6 @@ CONTROL = ("TIMER", "STOPFLAG", "LTCNDT")
 
 class ReferenceError(Kss747Error):
     """The as-programmed model cannot run: a missing input word, symbol or Table 2 value."""
-
-
-# ------------------------------------------------------------------------------- constants
-def _table2_text() -> dict:
-    return json.loads(resources.files("kss747").joinpath("data/table2.json").read_text())
-
-
-def table2_values() -> dict[str, float]:
-    """Table 2's program values as printed (decimal commas read as points); shifts omitted."""
-    out = {}
-    for name, (_si, program) in _table2_text()["parameters"].items():
-        try:
-            out[name] = float(program.replace(",", "."))
-        except ValueError:
-            continue                     # '0,5 (shift)', '2,0 (shift)': realised by a shift
-    return out
-
-
-def program_constants(memory: np.ndarray, symbols: Mapping[str, int]) -> dict[str, float]:
-    """The DEC words of the image as fractions (word / 32768), by the listing's names."""
-    missing = [n for n in CONSTANTS + (HOLD_WORD,) if n not in symbols]
-    if missing:
-        raise ReferenceError(f"the image has no symbol {', '.join(missing)}")
-    k = {n: float(signed(memory[symbols[n]])) * LSB for n in CONSTANTS}
-    k[HOLD_WORD] = float(signed(memory[symbols[HOLD_WORD]]))
-    return k
-
-
-def table2_constants(memory: np.ndarray, symbols: Mapping[str, int]) -> dict[str, float]:
-    """Table 2's nominal program values at the scale of each DEC word that holds them.
-
-    A word holds ``v * 2**(15+n)`` for its ``DEC vBn``; n is found from the word and v (it must
-    be an integer: the test of Table 2 against the words), so the nominal constant is ``v * 2**n``
-    in fraction units. KX1 is printed as the effective -0.12 and comes out at n = 1 that way.
-    """
-    words = program_constants(memory, symbols)
-    table = table2_values()
-    out = dict(words)
-    for name in CONSTANTS:
-        if name not in table:
-            raise ReferenceError(f"Table 2 has no program value for {name}")
-        v, w = table[name], words[name]
-        n = math.log2(w / v)
-        if abs(n - round(n)) > 0.01:
-            raise ReferenceError(f"{name}: word {w * 32768:.0f} is not Table 2's {v} at any "
-                                 f"B scale (2**{n:.3f})")
-        out[name] = v * 2.0 ** round(n)
-    return out
 
 
 # ------------------------------------------------------------------------------ arithmetic
@@ -440,7 +378,7 @@ def _mainmn2(q, s, u, v):
 
 # --------------------------------------------------------------------------------- the run
 @dataclass
-class Run:
+class ModelRun:
     """An as-programmed run: ``values[name]`` per frame in fraction units (``word / 32768``;
     TIMER, STOPFLAG, LTCNDT as integers), the quantisation nodes, which of them the run passed,
     and per node the operand values of every frame that computed it (``trace``)."""
@@ -459,7 +397,6 @@ class Run:
     def si(self, name: str) -> np.ndarray:
         """A variable in SI (``kss747.variables``: fraction x S; counts and flags as they are;
         an L/S word the low 16 bits of its pair's exact 32-bit value, ``L / 2**31 x S``)."""
-        from kss747 import variables
         v = variables.VARIABLES[name]
         if v.kind == "low":
             return np.mod(self.values[v.pair] * 2.0**31, 65536.0) * v.lsb
@@ -479,7 +416,7 @@ def input_fractions(words: Mapping[str, np.ndarray]) -> tuple[dict, int]:
     return cols, lengths.pop()
 
 
-def run(words: Mapping[str, np.ndarray], constants: Mapping[str, float]) -> Run:
+def run(words: Mapping[str, np.ndarray], constants: Mapping[str, float]) -> ModelRun:
     """Fly the as-programmed model on input words (symbol -> uint16 per frame) with
     ``program_constants`` or ``table2_constants``; every variable recorded at each frame end."""
     cols, frames = input_fractions(words)
@@ -493,4 +430,4 @@ def run(words: Mapping[str, np.ndarray], constants: Mapping[str, float]) -> Run:
         for n in VARIABLES:
             out[n][i] = s[n] if n in CONTROL else q.v[n]
     trace = {n: np.asarray(tr, dtype=float) for n, tr in q.trace.items()}
-    return Run(np.arange(frames) * FRAME_S, out, q.nodes, q.active, trace, frozen)
+    return ModelRun(np.arange(frames) * FRAME_S, out, q.nodes, q.active, trace, frozen)

@@ -27,10 +27,10 @@ from typing import Mapping
 
 import numpy as np
 
-from sigma2 import isa
 from kss747 import checks
 from kss747.errors import Kss747ArgumentTypeError, Kss747Error
 from kss747.frame import FRAME_S
+from sigma2 import isa
 
 G = 9.81
 """m/s^2, the report's g (Appendix A: KXU1 = 1.748 / 10 * 9.81)."""

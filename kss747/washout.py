@@ -165,7 +165,6 @@ def _expand(v: np.ndarray, live: np.ndarray) -> np.ndarray:
 def _live(x, flags, p, c: Choices) -> dict[str, np.ndarray]:
     """The equations over the frames that run (freeze frames removed)."""
     o: dict[str, np.ndarray] = {}
-    dt = FRAME_S
     on, rtg = flags["on_ground"], flags["return_to_ground"]
     fx, fy, fz = x["MFXWB"], x["MFYWB"], x["MFZWB"]
     ca, sa, cb, sb = x["VCSAB"], x["VSNAB"], x["VCSB"], x["VSNB"]

@@ -12,8 +12,16 @@ from pathlib import Path
 import click
 
 from sigma2 import isa
-from sigma2.errors import Sigma2Error, UsageError, one_line_warnings
+from sigma2.asm import assemble_file, load_xrefs
+from sigma2.asm.linker import image_text, link, map_text, memory_map
+from sigma2.asm.listing import listing_text, words_text
+from sigma2.asm.objfile import object_text, read_object
+from sigma2.disasm import disassemble
+from sigma2.errors import Sigma2Error, SourceError, SourceErrors, UsageError, one_line_warnings
+from sigma2.image import read_image
+from sigma2.machine import Machine
 from sigma2.options import Count, parse_address
+from sigma2.outputs import OutputSet
 
 PROGRAM = (("the sigma2 package", str(Path(__file__).resolve().parent)),)
 """The program's own files: no output may be one of them (``sigma2.outputs``)."""
@@ -58,8 +66,6 @@ def target_note(word: int, address: int) -> str:
 @fails_cleanly
 def dasm_command(image: str) -> None:
     """Disassemble an image file (``LLLL WWWW`` lines)."""
-    from sigma2.disasm import disassemble
-    from sigma2.image import read_image
     for address, word in read_image(image).cells:
         line = f"{address:04X} {word:04X}  {disassemble(word):<20}{target_note(word, address)}"
         click.echo(line.rstrip())
@@ -99,8 +105,6 @@ INTERRUPTED = 130
 def run_command(image, start, until, max_instructions, trace, reference) -> None:
     """Load IMAGE and run it; print why it stopped, the registers, indicators and timing.
     Ctrl-C stops the run at an instruction boundary, prints the state and exits with 130."""
-    from sigma2.disasm import disassemble
-    from sigma2.machine import Machine
     path = "trace" if trace else "reference" if reference else "fast"
     if max_instructions is None:
         max_instructions = RUN_DEFAULT[path]
@@ -165,10 +169,6 @@ def asm_command(files, xrefs, listing, words, output) -> None:
     ``*#XREF`` line) or the file of another output; all are checked before anything is written,
     and put in place together at the end (the object file only when there is no error).
     """
-    from sigma2.asm import assemble_file, load_xrefs
-    from sigma2.asm.listing import listing_text, words_text
-    from sigma2.errors import SourceError
-    from sigma2.outputs import OutputSet
     with OutputSet({"--listing": listing, "--words": words, "-o": output}, files + xrefs,
                    PROGRAM) as outputs:
         assemblies = []
@@ -187,7 +187,6 @@ def asm_command(files, xrefs, listing, words, output) -> None:
         if words:
             outputs.write(words, "".join(words_text(a) for a in programs))
         if output and not errors:
-            from sigma2.asm.objfile import object_text
             outputs.write(output, object_text(programs))
         outputs.commit()
     report_warnings(w for a in assemblies for w in a.warnings)
@@ -229,10 +228,6 @@ def parse_placement(ctx, param, values):
 @fails_cleanly
 def link_command(objects, placements, output, memory_words, map_path) -> None:
     """Link OBJECT files into a memory image that the machine loads."""
-    from sigma2.asm.linker import image_text, link, map_text, memory_map
-    from sigma2.asm.objfile import read_object
-    from sigma2.errors import SourceError, SourceErrors
-    from sigma2.outputs import OutputSet
     with OutputSet({"-o": output, "--map": map_path}, objects, PROGRAM) as outputs:
         modules, problems = [], []
         for path in objects:               # every problem of every object file, then stop

@@ -25,8 +25,17 @@ from numba.extending import register_jitable
 
 from sigma2 import alu, isa, jit, predecode, semantics, state
 from sigma2 import job as layout
-from sigma2.job import (BUDGET, EXECUTED, FRAME, RANGING, STATUS_BUDGET, STATUS_DONE,
-                        STATUS_ESCAPE, STATUS_SLICE, UNTIL)
+from sigma2.job import (
+    BUDGET,
+    EXECUTED,
+    FRAME,
+    RANGING,
+    STATUS_BUDGET,
+    STATUS_DONE,
+    STATUS_ESCAPE,
+    STATUS_SLICE,
+    UNTIL,
+)
 from sigma2.state import N_COUNTERS, Counter, Flag, MachineState
 
 jit.StampedLocator.register(__file__, *jit.KERNEL_MODULES, layout, state)

@@ -96,7 +96,7 @@ def run_frames(machine: MachineState, start: int, end: int, input_addresses, inp
 
 def _fly_fast(flight: job.Job, m: MachineState, check) -> None:
     """The flight on the fast path (``tiers.drive``); a fault names its frame."""
-    from sigma2 import tiers        # numba is imported only for a fast flight (jit.py)
+    from sigma2 import tiers  # numba is imported only for a fast flight (jit.py)
     try:
         status = tiers.drive(m, flight, check)
     except MachineFault as fault:

@@ -26,8 +26,16 @@ import numpy as np
 from sigma2 import checks, cpu, interrupts, isa, job
 from sigma2.errors import ArgumentError
 from sigma2.image import Image, read_image
-from sigma2.state import (MAX_BUDGET, N_COUNTERS, N_FLAGS, Counter, Counts, Flag, Snapshot,
-                          StopReason)
+from sigma2.state import (
+    MAX_BUDGET,
+    N_COUNTERS,
+    N_FLAGS,
+    Counter,
+    Counts,
+    Flag,
+    Snapshot,
+    StopReason,
+)
 from sigma2.timing import DEFAULT_TIMING, TimingModel
 
 DEFAULT_BUDGET_FAST = 100_000_000
@@ -224,7 +232,7 @@ class Machine:
             max_instructions = DEFAULT_BUDGET_FAST if fast else DEFAULT_BUDGET_REFERENCE
         with interrupts.deferred() as check:
             if fast:
-                from sigma2 import tiers        # numba is imported for a fast run only (jit.py)
+                from sigma2 import tiers  # numba is imported for a fast run only (jit.py)
                 status = tiers.drive(self, job.single_run(self, until, max_instructions), check)
                 return StopReason.BREAKPOINT if status == job.STATUS_DONE else StopReason.BUDGET
             return self._run_reference(until, max_instructions, on_step, check)

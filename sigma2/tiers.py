@@ -18,8 +18,7 @@ from __future__ import annotations
 from typing import Callable
 
 from sigma2 import cpu, fast, translate
-from sigma2.job import (EXECUTED, FRAME, RANGING, STATUS_BUDGET, STATUS_DONE, STATUS_ESCAPE,
-                        Job)
+from sigma2.job import EXECUTED, FRAME, RANGING, STATUS_BUDGET, STATUS_DONE, STATUS_ESCAPE, Job
 from sigma2.state import Counter, MachineState
 
 

@@ -10,8 +10,8 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from sigma2 import Machine, isa
-from sigma2.machine import DEFAULT_TRANSLATE_AFTER
 from sigma2.isa import register_number
+from sigma2.machine import DEFAULT_TRANSLATE_AFTER
 
 # No hypothesis outcome depends on how fast the machine is: no per-example deadline and no
 # too-slow health check (CI runs on busy machines and quiet ones alike).
@@ -88,8 +88,8 @@ def scenario_csv(tmp_path):
     def write(name: str = "good.csv"):
         import numpy as np
 
-        from kss747 import scenario_files, scenarios
-        history = scenarios.rest(0.5)
+        from kss747 import kinematic_scenarios, scenario_files
+        history = kinematic_scenarios.rest(0.5)
         columns = {k: history.si[k] for k in scenario_files.REQUIRED_COLUMNS}
         np.savetxt(tmp_path / name, np.column_stack(list(columns.values())), delimiter=",",
                    header=",".join(columns), comments="")

@@ -15,7 +15,7 @@ import sys
 import numpy as np
 import pytest
 
-from kss747.aircraft import FLOWN, SECONDS, cache, flown, fly, loading, model, turbulence, variant
+from kss747.aircraft import FLOWN, SECONDS, cache, flown, fly, model, turbulence
 from kss747.aircraft.model import G0, KT, STEPS_PER_FRAME
 from kss747.aircraft.recorder import ALPHA_GATE_FPS, FT
 from kss747.aircraft.sampling import body_from_wind, history, wind_from_body
@@ -120,7 +120,7 @@ def test_turn_holds_30_degrees_with_small_sideslip(flights):
 
 def test_touchdown_has_one_ground_change(flights):
     raw, h = flights["touchdown"]
-    a, og = h.aircraft, h.discretes["on_ground"]
+    og = h.discretes["on_ground"]
     assert not og[0] and og[-1]
     (k,) = changes(og)                                      # exactly one change: touchdown
     i = (k + 1) * STEPS_PER_FRAME

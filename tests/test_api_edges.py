@@ -19,10 +19,10 @@ from hypothesis.extra import numpy as hnp
 from sigma2 import Machine, isa
 from sigma2.asm import assemble_file, assemble_lines, check, load_xrefs
 from sigma2.asm.linker import link
-from sigma2.errors import ArgumentError, ArgumentTypeError, Sigma2Error
-from sigma2.frames import run_frames
 from sigma2.asm.listing import listing_text
+from sigma2.errors import ArgumentError, ArgumentTypeError, Sigma2Error
 from sigma2.files import read_input
+from sigma2.frames import run_frames
 from sigma2.state import N_COUNTERS, Counts, Snapshot, StopReason
 from sigma2.timing import DEFAULT_TIMING, TimingModel, range_microseconds
 

@@ -23,7 +23,7 @@ from click.testing import CliRunner
 from kss747.aircraft import cache, fly
 from kss747.cli import main
 from kss747.errors import OutputError
-from sigma2 import cache_entries, files, translate
+from sigma2 import cache_entries, files
 from sigma2.errors import CacheWarning, SettingError
 from test_caches import OTHER_USER, ROOT, digest, translated_run
 

@@ -2,14 +2,14 @@
 gains computed from the program's coefficients, the JSON object and the command line."""
 from __future__ import annotations
 
-import json
 import dataclasses
+import json
 
 import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import catalog, compare, compare_bounds, cues, departures
+from kss747 import catalog, compare, compare_bounds, cues, dec_constants, departures
 from kss747 import reference as ref
 from kss747.cli import main
 from kss747.harness import build_image
@@ -20,7 +20,7 @@ SECONDS = 30.0
 @pytest.fixture(scope="module")
 def k():
     image = build_image()
-    return ref.program_constants(image.memory, image.symbols)
+    return dec_constants.program_constants(image.memory, image.symbols)
 
 
 @pytest.fixture(scope="module", params=catalog.names())
@@ -148,7 +148,7 @@ def test_departures_account_for_the_difference(name):
     order alone, so the list of departures is complete."""
     from kss747 import variables, washout
     image = build_image()
-    k2 = ref.table2_constants(image.memory, image.symbols)
+    k2 = dec_constants.table2_constants(image.memory, image.symbols)
     words = compare.scenario_words(catalog.get(name), SECONDS)
     written = washout.run(*compare.written_inputs(words), departures.program_choices(k2))
     programmed = ref.run(words, k2)

@@ -16,9 +16,10 @@ import math
 import numpy as np
 import pytest
 
-from kss747 import harness
+from kss747 import harness, plots
+from kss747 import kinematic_scenarios as KS
+from kss747 import kinematics as KM
 from kss747 import platform as pf
-from kss747 import plots
 from kss747 import scenarios as S
 from kss747.aircraft import fly as fly_aircraft
 from kss747.frame import FRAME_S
@@ -57,28 +58,28 @@ def scenario(name: str, history) -> S.Scenario:
 def lateral_step(seconds: float) -> S.History:
     """Wings level at 100 m/s, from 2 s a sustained 1 m/s^2 acceleration to the right (the
     aircraft sideslips): a positive lateral specific force A_y = +1 m/s^2 (eq. 5.3)."""
-    t = S.fine_times(seconds)
+    t = KM.fine_times(seconds)
     z = np.zeros((3, len(t)))
-    a = 1.0 * S.after(t, 2.0)
-    vel = np.stack([np.full(len(t), 100.0), S.integral(a, t), 0 * t])
+    a = 1.0 * KM.after(t, 2.0)
+    vel = np.stack([np.full(len(t), 100.0), KM.integral(a, t), 0 * t])
     acc = np.stack([0 * t, a, 0 * t])
-    return S.derive(S.Motion(t, z, z.copy(), z.copy(), vel, acc, np.zeros(len(t), bool)))
+    return KM.derive(KM.Motion(t, z, z.copy(), z.copy(), vel, acc, np.zeros(len(t), bool)))
 
 
 def yaw_step(seconds: float) -> S.History:
     """Wings level at 100 m/s north; from 2 s the nose yaws right (first order to 2 deg/s,
     tau 0.3 s) while the path stays straight: a pure positive yaw acceleration r' > 0."""
-    t = S.fine_times(seconds)
+    t = KM.fine_times(seconds)
     euler, euler_d, euler_dd = (np.zeros((3, len(t))) for _ in range(3))
-    euler[2], euler_d[2], euler_dd[2] = (2 * DEG * x for x in S.lag_integral(t, 2.0, 0.3))
+    euler[2], euler_d[2], euler_dd[2] = (2 * DEG * x for x in KM.lag_integral(t, 2.0, 0.3))
     vel = np.stack([np.full(len(t), 100.0), 0 * t, 0 * t])
-    return S.derive(S.Motion(t, euler, euler_d, euler_dd, vel, np.zeros_like(vel),
+    return KM.derive(KM.Motion(t, euler, euler_d, euler_dd, vel, np.zeros_like(vel),
                              np.zeros(len(t), bool)))
 
 
 def bumpy_rest(seconds: float) -> S.History:
     """At rest on the ground with a 2 Hz, 5 cm runway-bumps heave increment (BUMPS, m)."""
-    h = S.rest(seconds)
+    h = KS.rest(seconds)
     return S.History(h.t, {**h.si, "BUMPS": 0.05 * np.sin(2 * np.pi * 2.0 * h.t)},
                      h.discretes, h.aircraft, h.meta)
 

@@ -9,7 +9,6 @@ import pytest
 from sigma2 import files
 from sigma2.errors import ArgumentError, SourceError
 
-
 # --- inputs: regular files of a stated size only -----------------------------------------------
 
 def test_read_input_takes_a_regular_file_up_to_its_limit(tmp_path):

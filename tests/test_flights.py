@@ -14,11 +14,20 @@ import math
 import numpy as np
 import pytest
 
-from kss747.aircraft import (SECONDS, flown, loading, model, pilots, plans, progress, station,
-                             variant)
+from kss747.aircraft import (
+    SECONDS,
+    flown,
+    loading,
+    model,
+    pilots,
+    plans,
+    progress,
+    station,
+    variant,
+)
 from kss747.aircraft.model import G0
 from kss747.aircraft.pilots import LOOPS
-from kss747.scenarios import CENTROID_X
+from kss747.kinematics import CENTROID_X
 
 
 @pytest.fixture(autouse=True)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from kss747 import catalog, harness
+from kss747 import kinematic_scenarios as KS
 from kss747 import scenario_files as SF
-from kss747 import scenarios as S
 from kss747 import variables as V
 from kss747.frame import FRAME_S
 from kss747.variables import G
@@ -22,7 +22,7 @@ REFERENCE_FRAMES = 100           # the reference interpreter's share of the CI t
 @pytest.fixture(scope="module")
 def flights():
     """Each kinematic scenario flown once for 60 s (fast path), shared by the cue tests."""
-    return {name: harness.fly(name, 60.0) for name in S.KINEMATIC}
+    return {name: harness.fly(name, 60.0) for name in KS.KINEMATIC}
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +103,7 @@ def test_sustained_longitudinal_force_tilts_pitch_then_washes_out(surge_long):
     fitted time constant lies between 200 s and 200 / (1 - 1 / (M / 200)) s."""
     f = surge_long
     tilt = f.si["MPITCHC"]
-    target = SURGE_TILT = S.SURGE["acceleration"] / G
+    target = SURGE_TILT = KS.SURGE["acceleration"] / G
     peak = int(np.argmax(tilt))
     assert 0.9 * target < tilt[peak] < 1.05 * target
     assert f.t[peak] < 20.0
@@ -134,7 +134,7 @@ def test_aileron_step_roll_acceleration_follows_the_onset_at_half_scale(flights)
     (KSS-SYSTEM.md) SROLLDD = BROLLDD + MROLLDD adds the scale-4 high-pass word into a scale-2
     sum: at the onset the cue is half the aircraft's p' (the as-written model would give 1)."""
     f = flights["aileron-step"]
-    onset = frame(S.AILERON["start"])
+    onset = frame(KS.AILERON["start"])
     pdot = f.history.aircraft["pdot"]
     ratio = f.si["SROLLDD"][onset] / pdot[onset]
     assert ratio == pytest.approx(0.5, abs=2 * V.variable("SROLLDD").lsb / pdot[onset])
@@ -174,8 +174,8 @@ def test_return_to_ground_zeroes_the_euler_angles(flights):
 
 
 @pytest.mark.parametrize("name, start", [("surge-step", 0.0), ("liftoff", 0.0),
-                                         ("liftoff", S.LIFTOFF["liftoff"]),
-                                         ("touchdown-step", S.TOUCHDOWN["touchdown"])])
+                                         ("liftoff", KS.LIFTOFF["liftoff"]),
+                                         ("touchdown-step", KS.TOUCHDOWN["touchdown"])])
 def test_ground_transition_holds_21_frames(flights, name, start):
     """Part 1 lines 139-155 and the Appendix A remark: a change of VBOG (and start-up on the
     ground, LTCNDT starting at 0) sets STOPFLAG for the detecting frame plus 20 timer counts;
@@ -198,7 +198,7 @@ def test_start_in_the_air_has_no_hold(flights):
 # ---------------------------------------------------------------- inputs out of range
 
 def _file_with_force(tmp_path, value):
-    h = S.aileron_step(1.0)
+    h = KS.aileron_step(1.0)
     si = dict(h.si)
     si["MFXWB"] = si["MFXWB"].copy()
     si["MFXWB"][5] = value
@@ -249,7 +249,7 @@ def test_a_frame_over_its_budget_is_named_by_its_flight_frame(monkeypatch):
     from sigma2.state import Counter
     f = harness.fly("liftoff", 10.0)
     per_frame = f.counts[:, :, Counter.INSTRUCTIONS].sum(axis=1)
-    first = frame(S.LIFTOFF["liftoff"]) + 21
+    first = frame(KS.LIFTOFF["liftoff"]) + 21
     budget = int(per_frame[:first].max())
     assert per_frame[first] > budget
     monkeypatch.setattr(harness, "CHUNK_FRAMES", 100)

@@ -9,6 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from kss747 import catalog
+from kss747 import kinematic_scenarios as KS
 from kss747 import variables as V
 from kss747.cli import main
 
@@ -104,8 +105,7 @@ def test_out_of_range_input_is_refused_or_saturated_with_the_frames(tmp_path):
     """Issue 9 point 3: an input beyond its range stops the run with one message naming it;
     --saturate clips it and the summary lists the frames."""
     from kss747 import scenario_files as SF
-    from kss747 import scenarios as S
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     cols = {k: h.si[k].copy() for k in SF.REQUIRED_COLUMNS}
     cols["VRRD"][[3, 4]] = 5.0                                  # VRRD holds +-4 rad/s^2
     path = tmp_path / "hard.npz"
@@ -140,8 +140,7 @@ def test_readme_shows_what_fly_prints_and_the_variable_table():
 def test_the_scenario_file_is_never_an_output(tmp_path):
     """Issue 14 point 1, for fly: a file read is refused as an output, before anything runs."""
     from kss747 import scenario_files as SF
-    from kss747 import scenarios as S
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     path = tmp_path / "in.npz"
     np.savez(path, **{k: h.si[k] for k in SF.REQUIRED_COLUMNS})
     before = path.read_bytes()
@@ -152,8 +151,7 @@ def test_the_scenario_file_is_never_an_output(tmp_path):
 
 def test_a_scenario_file_flies_its_whole_length_by_default(tmp_path):
     from kss747 import scenario_files as SF
-    from kss747 import scenarios as S
-    h = S.liftoff(3.0)
+    h = KS.liftoff(3.0)
     path = tmp_path / "liftoff.npz"
     np.savez(path, **{k: h.si[k] for k in SF.REQUIRED_COLUMNS},
              on_ground=h.discretes["on_ground"])
@@ -250,8 +248,7 @@ def test_an_out_of_range_input_from_a_file_names_the_file_column_and_row(tmp_pat
     """Defect: an InputRangeError for a scenario file said "VRRD: frame 3 ..." without the file:
     it now names the file and the column, and for a CSV the line of the frame's row."""
     from kss747 import scenario_files as SF
-    from kss747 import scenarios as S
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     cols = {k: h.si[k].copy() for k in SF.REQUIRED_COLUMNS}
     cols["VRRD"][[3, 4]] = 5.0                                  # VRRD holds +-4 rad/s^2
     npz, csv = tmp_path / "hard.npz", tmp_path / "hard.csv"

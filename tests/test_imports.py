@@ -126,3 +126,41 @@ def test_jsbsim_is_imported_only_to_fly_a_flown_scenario():
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                           timeout=600, check=True)
     assert done.stdout.split() == ["False", "True"], done.stderr
+
+
+DEFERRED = {"kss747.cli": "Ctrl-C is handled while the command's modules import (__main__)",
+            "kss747.aircraft.flown": "JSBSim", "kss747.aircraft": "JSBSim (named: flown)",
+            "sigma2.tiers": "numba", "sigma2": "numba (``from sigma2 import tiers``)",
+            "dask.distributed": "optional extra [dask]", "distributed.comm": "[dask]",
+            "pyarrow": "optional extra [parquet]", "pyarrow.parquet": "[parquet]",
+            "matplotlib": "matplotlib", "matplotlib.pyplot": "matplotlib",
+            "matplotlib.backend_bases": "matplotlib", "matplotlib.text": "matplotlib",
+            "matplotlib.transforms": "matplotlib"}
+"""The modules a function may import (issue 20 point 3: imports at the top of modules, except
+a heavy optional dependency deferred on purpose), and why."""
+
+
+def inner_imports(path: Path) -> list[tuple[int, str, str]]:
+    """(line, module, the line's text) of every import inside a function of ``path``."""
+    lines = path.read_text(encoding="utf-8").splitlines()
+    found = []
+    for fn in ast.walk(ast.parse("\n".join(lines), str(path))):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom):
+                    found.append((node.lineno, node.module or "", lines[node.lineno - 1]))
+                elif isinstance(node, ast.Import):
+                    found.extend((node.lineno, a.name, lines[node.lineno - 1])
+                                 for a in node.names)
+    return found
+
+
+def test_imports_inside_functions_are_commented_deferrals():
+    """Every import inside a function imports a ``DEFERRED`` module (a heavy optional
+    dependency, or the project module that brings one) and says why in a comment on its line
+    (``kss747/plots.py``, whose docstring says matplotlib is imported only when a figure is
+    drawn, excepted from the per-line comment)."""
+    bad = [f"{path.relative_to(ROOT)}:{line}: {text.strip()}"
+           for path in module_files().values() for line, module, text in inner_imports(path)
+           if module not in DEFERRED or ("#" not in text and not path.name == "plots.py")]
+    assert not bad, bad

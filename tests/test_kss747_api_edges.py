@@ -17,8 +17,17 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from kss747 import aircraft, catalog, compare, harness, scenario_files, scenarios, sweep
-from kss747 import timing_report
+from kss747 import (
+    aircraft,
+    catalog,
+    compare,
+    harness,
+    kinematic_scenarios,
+    scenario_files,
+    scenarios,
+    sweep,
+    timing_report,
+)
 from kss747 import platform as pf
 from kss747 import variables as V
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError, Kss747Error
@@ -258,7 +267,7 @@ ANYTHING = st.one_of(
     st.just("a\0b"), st.just(np.nan), st.just(10**400), st.just(object()))
 SECONDS = st.integers(0, 3).flatmap(lambda i: st.sampled_from([0.05, FRAMES_2, 0.2]) if i < 3
                                     else ANYTHING.filter(lambda v: not _long_run(v)))
-KINEMATIC = st.sampled_from(sorted(scenarios.KINEMATIC))
+KINEMATIC = st.sampled_from(sorted(kinematic_scenarios.KINEMATIC))
 
 
 def _either(*good):

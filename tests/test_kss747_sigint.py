@@ -15,8 +15,8 @@ import textwrap
 
 import pytest
 from click.testing import CliRunner
-from interrupting import INSIDE, TESTS_ON_PATH, assert_interrupted, interrupt, kss747
 
+from interrupting import INSIDE, TESTS_ON_PATH, assert_interrupted, interrupt, kss747
 from kss747 import cli, sweep
 
 COMMANDS = {

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import harness, output_timing
+from kss747 import harness, output_timing, timing_text
 from kss747 import timing_report as tr
 from kss747.cli import main
 from sigma2.state import Counter
@@ -61,7 +61,7 @@ def test_timing_json_lists_motout_per_frame_and_the_gap():
 
 
 def test_the_text_names_both_programs_and_the_gap(freeze_report):
-    text = tr.format_text(freeze_report)
+    text = timing_text.format_text(freeze_report)
     assert "motion programs (MAINMN1 + MAINMN2 + their LOOKY calls): modelled" in text
     assert "output program (MOTOUT + its 6 LOOKY calls): modelled" in text
     assert "the output program closes" in text and "ms remain" in text

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from kss747 import platform as pf
-from kss747.frame import FRAME_S
 from kss747.cli import main
+from kss747.frame import FRAME_S
 
 G = pf.default_geometry()
 T1 = pf.load_table1()

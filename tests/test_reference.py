@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from kss747 import compare
+from kss747 import compare, dec_constants
 from kss747 import reference as ref
 from kss747.harness import build_image
 
@@ -40,7 +40,7 @@ def image():
 
 @pytest.fixture(scope="module")
 def k(image):
-    return ref.program_constants(image.memory, image.symbols)
+    return dec_constants.program_constants(image.memory, image.symbols)
 
 
 @pytest.fixture(scope="module")
@@ -114,8 +114,8 @@ def test_every_variable_within_its_derived_bound(tracked, k):
 def test_table2_constants_are_the_words_unrounded(image, k):
     """Table 2 / ERRATA table 3: each DEC word is its Table 2 program value rounded to the word
     (ISA.md 9), so the nominal constant differs from it by at most half an LSB of that word."""
-    t2 = ref.table2_constants(image.memory, image.symbols)
-    for n in ref.CONSTANTS:
+    t2 = dec_constants.table2_constants(image.memory, image.symbols)
+    for n in dec_constants.CONSTANTS:
         ratio = t2[n] / k[n]
         word = abs(k[n] * 32768)
         assert abs(ratio - 1) * word <= 0.5 + 1e-9, n

@@ -15,7 +15,7 @@ from click.testing import CliRunner
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kss747 import catalog, harness, scenario_params
+from kss747 import catalog, harness, kinematic_scenarios, scenario_params
 from kss747.aircraft import FLOWN, turbulence
 from kss747.aircraft.plans import SEED, SEVERITY, TURBULENCE_PARAMETERS
 from kss747.cli import main
@@ -113,8 +113,8 @@ def test_compare_param_flies_and_names_the_configured_flight():
 
 # ------------------------------------------------------------------ refusals
 def scenario_file(tmp_path) -> str:
-    from kss747 import scenario_files, scenarios
-    h = scenarios.rest(1.0)
+    from kss747 import scenario_files
+    h = kinematic_scenarios.rest(1.0)
     names = list(scenario_files.REQUIRED_COLUMNS)
     path = tmp_path / "rest.csv"
     path.write_text(",".join(names) + "\n" + "".join(

@@ -9,17 +9,18 @@ import numpy as np
 import pytest
 
 from kss747 import catalog
+from kss747 import kinematic_scenarios as KS
 from kss747 import scenario_files as SF
 from kss747 import scenarios as S
 from kss747.frame import FRAME_S
 from kss747.variables import G
 
-KINEMATIC = list(S.KINEMATIC)
+KINEMATIC = list(KS.KINEMATIC)
 
 
 @pytest.fixture(scope="module", params=KINEMATIC)
 def history(request):
-    return S.KINEMATIC[request.param].history(30.0)
+    return KS.KINEMATIC[request.param].history(30.0)
 
 
 def test_history_has_the_interface_keys(history):
@@ -63,7 +64,7 @@ def test_rates_are_the_derivatives_of_the_angles_and_rates(history):
 
 
 def test_pilot_specific_force_at_rest_is_minus_g():
-    a = S.rest(1.0).aircraft
+    a = KS.rest(1.0).aircraft
     np.testing.assert_allclose(a["fz_pilot"], -G)
     np.testing.assert_allclose(a["fx_pilot"], 0.0, atol=1e-12)
 
@@ -71,10 +72,10 @@ def test_pilot_specific_force_at_rest_is_minus_g():
 def test_aileron_step_is_fig_1():
     """Fig. 1 / section 2: after an aileron step the roll rate becomes constant in about 1 s;
     the bank angle grows as long as the aileron is held."""
-    h = S.aileron_step(12.0)
+    h = KS.aileron_step(12.0)
     t, phi = h.t, h.aircraft["phi"]
     rate = np.gradient(phi, FRAME_S)
-    target = S.AILERON["rate"]
+    target = KS.AILERON["rate"]
     settled = (t >= 2.0) & (t < 6.0)
     assert np.all(np.abs(rate[settled] - target) < 0.05 * target)
     assert rate[t == 1.5][0] < 0.9 * target                 # still building up at 0.5 s
@@ -84,15 +85,15 @@ def test_aileron_step_is_fig_1():
 
 def test_transition_scenarios_change_ground_state_once():
     for name, change_at in (("liftoff", 7.0), ("touchdown-step", 3.0)):
-        g = S.KINEMATIC[name].history(20.0).discretes["on_ground"]
+        g = KS.KINEMATIC[name].history(20.0).discretes["on_ground"]
         edges = np.flatnonzero(np.diff(g.astype(int)))
         assert edges.tolist() == [int(round(change_at / FRAME_S)) - 1], name
 
 
 def test_freeze_and_return_to_ground_windows():
-    f = S.freeze(10.0).discretes["freeze"]
+    f = KS.freeze(10.0).discretes["freeze"]
     assert np.flatnonzero(f).tolist() == list(range(60, 100))
-    r = S.return_to_ground(10.0)
+    r = KS.return_to_ground(10.0)
     assert np.flatnonzero(r.discretes["return_to_ground"]).tolist() == list(range(160, 170))
     assert r.discretes["on_ground"][160:].all() and r.discretes["ground_speed_zero"][160:].all()
 
@@ -111,7 +112,7 @@ def _write_csv(path, history, drop=(), extra=None):
 
 
 def test_csv_and_npz_files_round_trip(tmp_path):
-    h = S.touchdown_step(5.0)
+    h = KS.touchdown_step(5.0)
     back = catalog.get(str(_write_csv(tmp_path / "td.csv", h))).history(5.0)
     for k in S.INPUT_SYMBOLS:
         np.testing.assert_allclose(back.si[k], h.si[k], atol=1e-9, err_msg=k)
@@ -131,7 +132,7 @@ def test_csv_and_npz_files_round_trip(tmp_path):
     (dict(extra={"t": np.arange(20) * 0.1}), r"bad.csv:3: column t \(frame 1\)"),
 ])
 def test_bad_file_gets_one_located_message(tmp_path, change, message):
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     extra = {k: (np.zeros(20) if v is None else np.asarray(v))
              for k, v in change.get("extra", {}).items()}
     path = _write_csv(tmp_path / "bad.csv", h, change.get("drop", ()), extra)
@@ -140,7 +141,7 @@ def test_bad_file_gets_one_located_message(tmp_path, change, message):
 
 
 def test_bad_cell_names_file_line_and_column(tmp_path):
-    path = _write_csv(tmp_path / "bad.csv", S.rest(1.0))
+    path = _write_csv(tmp_path / "bad.csv", KS.rest(1.0))
     lines = path.read_text().splitlines()
     lines[4] = lines[4].replace("0.0", "zero", 1)
     path.write_text("\n".join(lines))
@@ -152,7 +153,7 @@ def test_bad_cell_names_file_line_and_column(tmp_path):
 def test_a_cell_is_an_ascii_decimal_number(tmp_path, cell):
     """README "Scenario files": a cell that is not a number is an error at its line; Python's
     float takes '1_0' (10) and the Arabic-Indic '\u0663' (3), which would fly a wrong input."""
-    path = _write_csv(tmp_path / "bad.csv", S.rest(1.0))
+    path = _write_csv(tmp_path / "bad.csv", KS.rest(1.0))
     lines = path.read_text().splitlines()
     cells = lines[3].split(",")
     cells[1] = cell
@@ -164,7 +165,7 @@ def test_a_cell_is_an_ascii_decimal_number(tmp_path, cell):
 
 @pytest.mark.parametrize("cell", ["nan", "-inf", "1e999"])
 def test_a_non_finite_cell_is_refused_at_its_line(tmp_path, cell):
-    path = _write_csv(tmp_path / "bad.csv", S.rest(1.0))
+    path = _write_csv(tmp_path / "bad.csv", KS.rest(1.0))
     text = path.read_text().splitlines()
     cells = text[2].split(",")
     cells[1] = cell
@@ -176,7 +177,7 @@ def test_a_non_finite_cell_is_refused_at_its_line(tmp_path, cell):
 
 def test_errors_name_the_line_after_comment_lines(tmp_path):
     """The line of a bad discrete is the file's line, whatever comments precede the header."""
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     path = _write_csv(tmp_path / "bad.csv", h, extra={"freeze": np.array([0, 0, 0, 2] * 5)})
     path.write_text("# one\n# two\n" + path.read_text())
     with pytest.raises(S.ScenarioError, match=r"bad.csv:7: column freeze \(frame 3\): 2.0"):
@@ -203,13 +204,13 @@ def test_the_header_is_checked_before_the_cells(tmp_path, text, message):
 
 
 def test_file_shorter_than_the_run_is_refused(tmp_path):
-    scenario = catalog.get(str(_write_csv(tmp_path / "s.csv", S.rest(1.0))))
+    scenario = catalog.get(str(_write_csv(tmp_path / "s.csv", KS.rest(1.0))))
     with pytest.raises(S.ScenarioError, match="20 frames"):
         scenario.history(2.0)
 
 
 def test_catalog_names_and_unknown():
-    assert set(S.KINEMATIC) <= set(catalog.names())
+    assert set(KS.KINEMATIC) <= set(catalog.names())
     with pytest.raises(S.ScenarioError, match="unknown scenario 'nope'.*aileron-step"):
         catalog.get("nope")
     with pytest.raises(S.ScenarioError, match="seconds"):
@@ -235,13 +236,13 @@ def test_unreadable_scenario_files_are_one_message(tmp_path, content, name, mess
 def test_a_byte_order_mark_is_no_part_of_the_first_column(tmp_path):
     """A CSV saved by a spreadsheet starts with U+FEFF; it was read as the column name
     '\\ufeffMFXWB' and refused as unknown."""
-    path = _write_csv(tmp_path / "bom.csv", S.rest(1.0))
+    path = _write_csv(tmp_path / "bom.csv", KS.rest(1.0))
     path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
     assert catalog.get(str(path)).history(1.0).frames == 20
 
 
 def test_a_row_with_another_number_of_fields_is_refused_at_its_line(tmp_path):
-    path = _write_csv(tmp_path / "bad.csv", S.rest(1.0))
+    path = _write_csv(tmp_path / "bad.csv", KS.rest(1.0))
     lines = path.read_text().splitlines()
     lines[5] += ",0"
     path.write_text("\n".join(lines) + "\n")
@@ -259,7 +260,7 @@ def test_a_row_with_another_number_of_fields_is_refused_at_its_line(tmp_path):
 ])
 def test_a_bad_npz_file_names_the_column_and_element(tmp_path, change, message):
     """README "Scenario files" for NPZ: a problem names the file, the column and the element."""
-    h = S.rest(1.0)
+    h = KS.rest(1.0)
     path = tmp_path / "bad.npz"
     np.savez(path, **{**{k: h.si[k] for k in SF.REQUIRED_COLUMNS}, **change})
     with pytest.raises(S.ScenarioError, match=message):
@@ -283,8 +284,8 @@ def test_a_duration_must_be_whole_frames(seconds, nearest):
 def test_every_scenario_history_refuses_a_part_frame(tmp_path):
     """The same defect one level down: Scenario.history(0.07) of a kinematic scenario (and of a
     file's first_frames) rounded to one frame; each checks the duration itself."""
-    path = _write_csv(tmp_path / "s.csv", S.rest(1.0))
-    for scenario in [*S.KINEMATIC.values(), catalog.get(str(path))]:
+    path = _write_csv(tmp_path / "s.csv", KS.rest(1.0))
+    for scenario in [*KS.KINEMATIC.values(), catalog.get(str(path))]:
         with pytest.raises(S.ScenarioError, match="not a whole number of 50 ms frames"):
             scenario.history(0.07)
         assert scenario.history(0.15).frames == 3

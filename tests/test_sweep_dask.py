@@ -18,7 +18,6 @@ from click.testing import CliRunner
 
 import blocking_flyers
 from interrupting import TESTS_ON_PATH, assert_interrupted, interrupt, kss747
-
 from kss747 import sweep
 from kss747.cli import main
 

@@ -13,7 +13,7 @@ from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from kss747 import scenario_files, scenarios, sweep
+from kss747 import kinematic_scenarios, scenario_files, sweep
 from kss747.cli import main
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError
 
@@ -165,7 +165,7 @@ def test_write_table_and_read_csv_raise_documented_errors(tmp_path, small):
             sweep.read_csv(text)
     with pytest.raises(Kss747ArgumentTypeError, match=r"text must be a str, not 123 \(int\)"):
         sweep.read_csv(123)
-    assert sweep.read_csv(sweep.csv_text(table)) == table
+    assert sweep.read_csv(sweep.table_csv(table)) == table
     with pytest.raises(sweep.TableError, match=r"row 0, column 'frames': expected an int"):
         sweep.Table(("frames",), (("x",),))
 
@@ -173,7 +173,7 @@ def test_write_table_and_read_csv_raise_documented_errors(tmp_path, small):
 def test_an_interrupted_table_round_trips(small):
     table = sweep.make_table(small, {})
     assert table.column("status") == ["interrupted"] and table.column("frames") == [None]
-    assert sweep.read_csv(sweep.csv_text(table)) == table
+    assert sweep.read_csv(sweep.table_csv(table)) == table
 
 
 def test_the_summary_names_the_workers_used(tmp_path):
@@ -191,7 +191,7 @@ def test_a_scenario_file_without_aircraft_channels(tmp_path):
     """The README calls the aircraft channels optional: a sweep over a file with only the
     required columns flies (was: KeyError 'fx_pilot' in every run); the cue columns that need
     them are empty, every other metric is there."""
-    history = scenarios.KINEMATIC["aileron-step"].history(2.0)
+    history = kinematic_scenarios.KINEMATIC["aileron-step"].history(2.0)
     lines = [",".join(scenario_files.REQUIRED_COLUMNS)]
     lines += [",".join(repr(float(history.si[c][k])) for c in scenario_files.REQUIRED_COLUMNS)
               for k in range(len(history.t))]
@@ -205,7 +205,7 @@ def test_a_scenario_file_without_aircraft_channels(tmp_path):
     cues = [c for c in sweep.METRIC_COLUMNS if c[:3] in ("fx_", "fy_", "fz_", "p_r", "p_p",
                                                           "q_r", "q_p", "r_r", "r_p")]
     assert len(cues) == 12 and all(row[c] is None for c in cues)
-    assert sweep.read_csv(sweep.csv_text(result.table)) == result.table
+    assert sweep.read_csv(sweep.table_csv(result.table)) == result.table
 
 
 # ---- the fuzz test --------------------------------------------------------------------------

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import harness
+from kss747 import harness, timing_listing
 from kss747 import timing_report as tr
 from kss747.cli import main
 from sigma2 import Machine
@@ -280,7 +280,7 @@ def test_listing_profile_counts_each_line(program):
     and its modelled us per frame; rows without a word are kept as they are."""
     assembly, _, _ = program
     counts, profile, mem = fly_program(program, [3, 0, 0, 0])
-    text = tr.listing_profile(assembly, {"PROG": BASE}, profile, DEFAULT_TIMING, 4)
+    text = timing_listing.listing_profile(assembly, {"PROG": BASE}, profile, DEFAULT_TIMING, 4)
     lines = text.splitlines()
 
     def figures(source: str) -> list[str]:
@@ -319,7 +319,8 @@ def test_per_program_split_on_a_real_frame():
     assert per["LOOKY"][Counter.INSTRUCTIONS] % 8 == 0
     frame_us = sum(DEFAULT_TIMING.microseconds(c) for c in per.values())
     assert frame_us == pytest.approx(m.microseconds)
-    listings = tr.program_listings(image.sources, image.sections, m.profile, DEFAULT_TIMING, 1)
+    listings = timing_listing.program_listings(image.sources, image.sections, m.profile,
+                                               DEFAULT_TIMING, 1)
     executed = [int(line.split()[0]) for line in listings.splitlines()
                 if re.match(r"\s*\d+ +\d+\.\d+ \|", line)]
     assert sum(executed) == m.instructions                      # every executed word is listed

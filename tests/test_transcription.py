@@ -172,6 +172,7 @@ def test_missing_page_computes_appendix_a(tmp_path):
     (< 1 LSB); the KR28 term floors twice (< 1·1,25 + 1), the other three once: < 5,25 LSB in
     all."""
     import numpy as np
+
     from sigma2 import Machine
     from sigma2.isa import signed
 

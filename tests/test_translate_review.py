@@ -16,13 +16,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sigma2 import Machine, blocks, codegen, fast, jit, kernels, state, translate
-from sigma2 import isa
+from sigma2 import Machine, blocks, codegen, fast, isa, jit, kernels, state, translate
 from sigma2 import job as layout
 from sigma2.errors import CacheWarning, Sigma2Error
 from sigma2.frames import run_frames
-from test_translate import machine_with
 from test_frames import CODE, DATA, fly, page0
+from test_translate import machine_with
 
 
 @pytest.fixture(autouse=True)

@@ -15,8 +15,8 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("sigma2", "kss747")
 
 
-def module_name(path: Path) -> str:
-    parts = path.relative_to(ROOT).with_suffix("").parts
+def module_name(path: Path, root: Path = ROOT) -> str:
+    parts = path.relative_to(root).with_suffix("").parts
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
@@ -30,7 +30,7 @@ def definitions(root: Path = ROOT) -> dict[str, list[str]]:
             for node in tree.body:
                 if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) \
                         and not node.name.startswith("_"):
-                    found[node.name].append(module_name(path))
+                    found[node.name].append(module_name(path, root))
     return {name: sorted(set(mods)) for name, mods in found.items()}
 
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from kss747 import checks
 from kss747.aircraft import cache, pilots
-from kss747.aircraft.model import MODEL, Flight, Raw
+from kss747.aircraft.model import MODEL, Raw, Session
 from kss747.aircraft.plans import Plan, plan_of
 from kss747.aircraft.progress import Progress, current
 from kss747.aircraft.sampling import SPEED_ZERO, history, si
@@ -27,9 +27,9 @@ def _frames(seconds: float) -> int:
     return len(frame_times(check_seconds(seconds)))
 
 
-def _session(name: str, frames: int, plan: Plan) -> tuple[Flight, dict]:
+def _session(name: str, frames: int, plan: Plan) -> tuple[Session, dict]:
     """A JSBSim session loaded, trimmed and engaged for ``plan``, and the history's meta."""
-    flight = Flight(plan.seed)
+    flight = Session(plan.seed)
     s0 = flight.start(plan.trim, plan.load, plan.settings)
     pilots.engage(flight.fdm, s0, plan.script, plan.loops)
     m = sampling_si(s0)

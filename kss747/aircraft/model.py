@@ -1,14 +1,14 @@
 """Our JSBSim 747 at 120 Hz: load it quietly, load it up, trim it, fly it, record it.
 
-``Flight`` loads ``variant.NAME`` from our package (``kss747/aircraft/data``, JSBSim's aircraft
+``Session`` loads ``variant.NAME`` from our package (``kss747/aircraft/data``, JSBSim's aircraft
 path; the engines from the ``jsbsim`` package's own data); nothing reaches the network. The
 start-up banner is printed by the C++ library on the process's stdout (file descriptor 1, and
 through ``sys.stdout``) even at debug level 0, so ``_quiet`` points both at ``/dev/null`` around
 construction and model loading. ``start`` sets the ballast of a ``loading.Loading``, the ICs,
 trims and settles; the pilots (``pilots.engage``) then run inside JSBSim.
 
-``Flight.fly`` returns the frame record, summed inside JSBSim and read once a frame
-(``recorder``); ``Flight.fly_raw`` the 120 Hz record (``Raw``: row 0 the trimmed initial state,
+``Session.fly`` returns the frame record, summed inside JSBSim and read once a frame
+(``recorder``); ``Session.fly_raw`` the 120 Hz record (``Raw``: row 0 the trimmed initial state,
 row i the state after i steps, time i/120 s), whose ``Raw.frames`` is the same frame record
 bit for bit. Both keep JSBSim's units (``recorder``); ``sampling`` forms SI, the total force
 (weight included) and the program's inputs.
@@ -94,7 +94,7 @@ class Raw:
         return out
 
 
-class Flight:
+class Session:
     """One JSBSim session of ``variant.NAME`` (load, loading, ICs, trim, engage, step)."""
 
     def __init__(self, seed: int = 0) -> None:

@@ -90,7 +90,7 @@ def si(frames: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 
 def history(frames: Mapping[str, np.ndarray], meta: dict) -> History:
-    """The 20 Hz ``History`` of a frame record (``Flight.fly`` or ``Raw.frames``)."""
+    """The 20 Hz ``History`` of a frame record (``Session.fly`` or ``Raw.frames``)."""
     m = si(frames)
     n = len(m["wow"])
     on_ground = m["wow"] > 0.5

@@ -76,7 +76,7 @@ def echo_for(out: OutputSet):
     return say
 
 
-def written(*paths: str | None, what: str = "saved") -> None:
+def note_written(*paths: str | None, what: str = "saved") -> None:
     """After the commit, a note on stderr for each output file put in place."""
     for path in paths:
         if path:

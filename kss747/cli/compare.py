@@ -13,9 +13,9 @@ from kss747.cli.common import (
     configured,
     echo_for,
     fails_cleanly,
+    note_written,
     outputs,
     shows_aircraft_progress,
-    written,
 )
 from kss747.frame import FRAME_S
 from kss747.scenarios import MAX_SECONDS, check_seconds
@@ -77,6 +77,6 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                 f"frames: " + (f"NOT within the bounds: {', '.join(bad)}" if bad else
                                "every output and state within its derived bound"))
         files.commit()
-    written(*paths.values(), what="plot written to")
+    note_written(*paths.values(), what="plot written to")
     if not all(c.ok for c in results.values()):
         raise SystemExit(1)

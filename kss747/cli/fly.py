@@ -12,9 +12,9 @@ from kss747.cli.common import (
     configured,
     echo_for,
     fails_cleanly,
+    note_written,
     outputs,
     shows_aircraft_progress,
-    written,
 )
 from kss747.cli.summary import format_summary
 from kss747.frame import FRAME_S
@@ -77,8 +77,8 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
             plots.plot_flight(plot, flight, write=files.write)
         echo_for(files)(format_summary(flight))
         files.commit()
-    written(out, csv_path)
-    written(plot, what="plot written to")
+    note_written(out, csv_path)
+    note_written(plot, what="plot written to")
 
 
 def _fly_with_progress(harness, scenario, seconds, fast, saturate):

@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 
 from kss747 import omct, omct_report
-from kss747.cli.common import echo_for, fails_cleanly, outputs, written
+from kss747.cli.common import echo_for, fails_cleanly, note_written, outputs
 from sigma2.options import Count, Real
 
 
@@ -37,4 +37,4 @@ def omct_cmd(tests: tuple[int, ...], as_json: bool, plot_dir: str | None, scale:
         say(json.dumps(omct_report.as_json(result), indent=1) if as_json
             else omct_report.text(result))
         files.commit()
-    written(*paths.values(), what="plot written to")
+    note_written(*paths.values(), what="plot written to")

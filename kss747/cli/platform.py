@@ -7,7 +7,7 @@ import click
 
 from kss747 import platform as pf
 from kss747 import plots
-from kss747.cli.common import echo_for, fails_cleanly, outputs, written
+from kss747.cli.common import echo_for, fails_cleanly, note_written, outputs
 
 
 @click.command("platform")
@@ -31,4 +31,4 @@ def platform_cmd(as_json: bool, geometry_path: str | None, plot_path: str | None
         echo_for(files)(json.dumps(description, indent=2) if as_json
                         else pf.format_description(description))
         files.commit()
-    written(plot_path, what="plot written to")
+    note_written(plot_path, what="plot written to")

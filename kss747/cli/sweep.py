@@ -61,7 +61,7 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
 def _put_table(sweep, files: OutputSet, out: str | None, table) -> None:
     """Write the table through the command's outputs and put it in place (``commit``)."""
     if files.to_stdout:
-        files.write(out or "-", sweep.csv_text(table))
+        files.write(out or "-", sweep.table_csv(table))
     else:
         sweep.write_table(out, table, write=files.write)
     files.commit()

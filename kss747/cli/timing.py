@@ -5,16 +5,16 @@ import json
 
 import click
 
-from kss747 import catalog, harness
+from kss747 import catalog, harness, timing_listing, timing_text
 from kss747 import timing_report as tr
 from kss747.cli.common import (
     PARAM,
     configured,
     echo_for,
     fails_cleanly,
+    note_written,
     outputs,
     shows_aircraft_progress,
-    written,
 )
 from kss747.frame import FRAME_S
 from kss747.scenarios import MAX_SECONDS, check_seconds
@@ -48,11 +48,11 @@ def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
         report = tr.from_flight(flight, DEFAULT_TIMING)
         if listing_path:
             image = harness.build_image()
-            files.write(listing_path, tr.program_listings(
+            files.write(listing_path, timing_listing.program_listings(
                 image.sources, image.sections, flight.profile, DEFAULT_TIMING, flight.frames))
         if as_json:
-            echo_for(files)(json.dumps(tr.to_json(report, {"seconds": seconds}), indent=1))
+            echo_for(files)(json.dumps(timing_text.to_json(report, {"seconds": seconds}), indent=1))
         else:
-            echo_for(files)(tr.format_text(report), nl=False)
+            echo_for(files)(timing_text.format_text(report), nl=False)
         files.commit()
-    written(listing_path, what="per-line profile written to")
+    note_written(listing_path, what="per-line profile written to")

@@ -6,7 +6,7 @@ from pathlib import Path
 import click
 
 from kss747 import view
-from kss747.cli.common import fails_cleanly, outputs, written
+from kss747.cli.common import fails_cleanly, note_written, outputs
 
 
 @click.command("view")
@@ -21,4 +21,4 @@ def view_cmd(flight: str, out: str | None) -> None:
     with outputs({"--out": out}, [flight]) as files:      # README "Files": - is stdout
         files.write(out, view.page_html(view.read_flight(flight)))
         files.commit()
-    written(None if files.to_stdout else out, what="page written to")
+    note_written(None if files.to_stdout else out, what="page written to")

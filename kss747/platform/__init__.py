@@ -28,19 +28,22 @@ The package: ``poses`` (pose arrays, rotations, the leg and Jacobian kernels), `
 """
 from __future__ import annotations
 
-from kss747.errors import (ConvergenceError, GeometryError, PlatformError, PlotError,
-                           PoseShapeError)
+from kss747.errors import ConvergenceError, GeometryError, PlatformError, PlotError, PoseShapeError
 
-from .datafile import (DEFAULT_GEOMETRY, default_geometry, geometry_from_dict, load_geometry,
-                       save_geometry)
+from .datafile import (
+                           DEFAULT_GEOMETRY,
+                           default_geometry,
+                           geometry_from_dict,
+                           load_geometry,
+                           save_geometry,
+)
 from .description import describe, format_description
 from .figure import plot_geometry
 from .geometry import Geometry, symmetric_hexapod
 from .kinematics import ForwardResult, forward, jacobian, leg_lengths, leg_vectors
 from .limits import TABLE1, AxisLimits, LimitReport, Violation, check_limits, load_table1
 from .poses import AXES, ROTATIONAL, rotation_matrices
-from .workspace import (SEARCH_SPAN, SingleDofLimits, neutral_velocity_limits,
-                        single_dof_limits)
+from .workspace import SEARCH_SPAN, SingleDofLimits, neutral_velocity_limits, single_dof_limits
 
 __all__ = [
     "AXES", "DEFAULT_GEOMETRY", "ROTATIONAL", "SEARCH_SPAN", "TABLE1", "AxisLimits",

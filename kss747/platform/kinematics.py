@@ -14,7 +14,6 @@ from .datafile import geometry_or_default
 from .geometry import Geometry
 from .poses import as_frames, leg_vectors_of, legs_and_jacobian, rotation_matrices
 
-
 MAX_ITER = 1000
 """The most Newton steps per frame ``forward`` may be asked for (it converges in a few)."""
 

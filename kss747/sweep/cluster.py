@@ -37,7 +37,7 @@ POLL_S = 0.1
 
 def _distributed():
     try:
-        import dask.distributed as distributed
+        import dask.distributed as distributed  # deferred: optional extra [dask]
     except ImportError:
         raise SweepError("--dask needs dask.distributed: pip install 'sigma2-kss747[dask]'"
                          ) from None
@@ -49,7 +49,7 @@ def handshake(address: str) -> None:
     ``HANDSHAKE_TIMEOUT_S`` (distributed retries a refused connection that long), or where no
     Dask scheduler greets the connection within as long again; the wait runs in a daemon
     thread, so Ctrl-C ends it at once."""
-    from distributed.comm import connect
+    from distributed.comm import connect  # deferred: optional extra [dask]
 
     async def greet() -> None:                   # (connect: OSError after the first bound)
         comm = await asyncio.wait_for(connect(address, timeout=HANDSHAKE_TIMEOUT_S),

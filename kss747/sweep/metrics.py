@@ -1,7 +1,7 @@
 """One run of a sweep flown, and its metrics as one table row.
 
 ``fly_run`` flies a ``Run`` (``kss747.harness.fly`` on an image whose Table 2 constants are
-patched by symbol, ``constants.patched_image``) and returns its row, or the row of its error: a
+patched by symbol, ``dec_constants.patched_image``) and returns its row, or the row of its error: a
 failing run never stops the others.
 
 The simulator's cues (``kss747.cues.cue_errors``): RMS and peak |simulator - aircraft| of the
@@ -24,9 +24,9 @@ from kss747 import catalog, cue_columns
 from kss747 import platform as pf
 from kss747.aircraft import turbulence
 from kss747.cues import cue_errors
+from kss747.dec_constants import patched_image
 from kss747.harness import fly
 from kss747.scenarios import Scenario
-from kss747.sweep.constants import patched_image
 from kss747.sweep.spec import INPUT_GROUPS, Run
 
 COMMANDS = (("MXC", "m"), ("MYC", "m"), ("MZC", "m"),

@@ -25,8 +25,7 @@ from dataclasses import dataclass
 from typing import Callable, Iterator
 
 from kss747 import checks
-from kss747.errors import (Kss747ArgumentError, Kss747ArgumentTypeError, SweepError,
-                           SweepInterrupted)
+from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError, SweepError, SweepInterrupted
 from kss747.frame import FRAME_S
 from kss747.interrupts import held
 from kss747.sweep import cluster

@@ -33,9 +33,9 @@ except ImportError:                     # Python 3.10: the same parser as the to
 from kss747 import catalog, checks, cue_columns
 from kss747.aircraft import turbulence
 from kss747.aircraft.plans import TURBULENCE_PARAMETERS
+from kss747.dec_constants import constant
 from kss747.errors import Kss747Error, SpecError
 from kss747.scenarios import ScenarioError, check_seconds
-from kss747.sweep.constants import constant
 from sigma2 import files
 from sigma2.asm.dec import DecError
 from sigma2.errors import SourceError

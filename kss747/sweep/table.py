@@ -17,9 +17,9 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from kss747 import checks, cue_columns, outputs
-from kss747.errors import OutputError, SweepError, TableError
-from kss747.sweep.constants import constant
 from kss747.cues import CUES
+from kss747.dec_constants import constant
+from kss747.errors import OutputError, SweepError, TableError
 from kss747.sweep.metrics import COMMANDS
 from kss747.sweep.spec import Run, Spec
 
@@ -130,7 +130,7 @@ def make_table(spec: Spec, results: Mapping[int, Mapping[str, Any]]) -> Table:
     return Table(tuple(columns), tuple(rows))
 
 
-def csv_text(table: Table) -> str:
+def table_csv(table: Table) -> str:
     """The table as CSV: a header, one row per run; floats exactly (repr), empty = None."""
     checks.instance(table, Table, "table")
     buffer = io.StringIO()
@@ -146,7 +146,7 @@ _FLOAT = re.compile(r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]{1,4})?|
 
 
 def _cell(text: str, kind: str, line: int, column: str):
-    """One CSV cell as its column's kind: what ``csv_text`` writes, in ASCII digits only."""
+    """One CSV cell as its column's kind: what ``table_csv`` writes, in ASCII digits only."""
     if kind == "str":
         return text
     if text == "":
@@ -160,7 +160,7 @@ def _cell(text: str, kind: str, line: int, column: str):
 
 
 def read_csv(text: str) -> Table:
-    """A table back from ``csv_text`` (column kinds by ``Table.kind``; an empty text cell is
+    """A table back from ``table_csv`` (column kinds by ``Table.kind``; an empty text cell is
     "", an empty number None). TableError, naming the line, for a text that is not one."""
     checks.text(text, "text")
     reader = csv.reader(io.StringIO(text))
@@ -185,8 +185,8 @@ def parquet_bytes(table: Table) -> bytes:
     """The table as a Parquet file (needs pyarrow; SweepError otherwise)."""
     checks.instance(table, Table, "table")
     try:
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+        import pyarrow as pa  # deferred: optional extra [parquet]
+        import pyarrow.parquet as pq  # deferred: optional extra [parquet]
     except ImportError:
         raise SweepError("writing Parquet needs pyarrow (pip install pyarrow), or write a "
                          ".csv table") from None
@@ -211,7 +211,7 @@ def check_table_path(path: str) -> None:
                           f"{suffix or 'a file without suffix'!r}")
     if suffix == ".parquet":
         try:
-            import pyarrow.parquet  # noqa: F401
+            import pyarrow.parquet  # noqa: F401  (deferred: optional extra [parquet])
         except ImportError:
             raise SweepError(f"{path}: writing Parquet needs pyarrow (pip install pyarrow); "
                              "or name a .csv file") from None
@@ -223,5 +223,5 @@ def write_table(path: str, table: Table, write=outputs.write_file) -> None:
     path = checks.path(path, "path")
     check_table_path(path)
     checks.instance(table, Table, "table")
-    data = parquet_bytes(table) if path.lower().endswith(".parquet") else csv_text(table)
+    data = parquet_bytes(table) if path.lower().endswith(".parquet") else table_csv(table)
     write(path, data)

@@ -15,7 +15,6 @@ from .expressions import Undefined, Value, evaluate
 from .lexer import Field, symbol_key, tokenize
 from .symbols import Symbol, symbol_problem
 
-
 XrefLoader = Callable[[list[str], frozenset[str], list["Assembly"]],
                       tuple[dict[str, Symbol], list[SourceError]]]
 """Reads X-REF files (paths, the files including them, a list to append each assembly made to)

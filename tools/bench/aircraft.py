@@ -29,7 +29,7 @@ import time
 from pathlib import Path
 
 from kss747.aircraft import SECONDS, flown, plans
-from kss747.aircraft.model import DT, Flight
+from kss747.aircraft.model import DT, Session
 
 HERE = Path(__file__).resolve().parents[2]
 CHILD = """import os, sys, tempfile, time
@@ -62,7 +62,7 @@ def flown_in(tree: Path, name: str, seconds: float) -> tuple[float, float]:
 def jsbsim_alone(name: str, seconds: float) -> float:
     t = time.perf_counter()
     plan = plans.plan_of(name, {})
-    flight = Flight(plan.seed)
+    flight = Session(plan.seed)
     flight.start(plan.trim, plan.load, plan.settings)
     run = flight.fdm.run
     for _ in range(int(round(seconds / DT))):

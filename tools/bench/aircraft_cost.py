@@ -44,7 +44,7 @@ def _start(mode: str, name: str):
     import jsbsim
 
     from kss747.aircraft import pilots, plans
-    from kss747.aircraft.model import DT, Flight, _quiet
+    from kss747.aircraft.model import DT, Session, _quiet
 
     plan = plans.plan_of(name, {})
     if mode == "stock":
@@ -61,7 +61,7 @@ def _start(mode: str, name: str):
             with _quiet():
                 fdm.do_trim(plan.trim.mode)
         return fdm, None
-    flight = Flight(plan.seed)
+    flight = Session(plan.seed)
     s0 = flight.start(plan.trim, plan.load, {} if mode == "calm" else plan.settings)
     if mode in ("engaged", "flown"):
         pilots.engage(flight.fdm, s0, plan.script, plan.loops)

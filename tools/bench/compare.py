@@ -14,14 +14,14 @@ import argparse
 import statistics
 import time
 
-from kss747 import catalog, compare, compare_report, harness, washout
+from kss747 import catalog, compare, compare_report, dec_constants, harness, washout
 from kss747 import reference as ref
 
 
 def parts(name: str, seconds: float) -> dict[str, float]:
     """Seconds spent in each stage of one scenario's comparison."""
     image = harness.build_image()
-    k = ref.program_constants(image.memory, image.symbols)
+    k = dec_constants.program_constants(image.memory, image.symbols)
     out, t = {}, time.perf_counter()
     flight = harness.fly(catalog.get(name), seconds)
     words = compare.words_by_symbol(flight.input_words[1])

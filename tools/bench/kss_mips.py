@@ -32,7 +32,6 @@ import tempfile
 import time
 
 from kss_frames import SCENARIO, FrameLoop, machine_description
-
 from sigma2.state import MAX_BUDGET
 
 FLIGHT_HOUR_FRAMES = 72_000
