@@ -322,7 +322,8 @@ def test_a_damaged_cache_file_is_refused_and_flown_again(tmp_cache, damage):
         cache.path_for(cache.cache_key("roll", 80, {})).replace(path)
     with pytest.warns(CacheWarning, match="cache entry refused: .*; flown again"):
         assert cache.load(key, h1.frames) is None
-    h2 = fly("roll", 5.0)                                   # flown again, file rewritten
+    with pytest.warns(CacheWarning, match="; flown again"):
+        h2 = fly("roll", 5.0)                               # flown again, file rewritten
     assert digest(h2) == digest(h1) and cache.load(key, h1.frames) is not None
 
 

@@ -405,5 +405,6 @@ def test_a_whole_npz_entry_that_is_not_the_flights_history_is_refused(flight_cac
     entry.write_bytes(buffer.getvalue())
     with pytest.warns(CacheWarning, match=f"cache entry refused: .*{reason}"):
         assert cache.load(h1.meta["cache_key"], h1.frames) is None
-    assert digest(fly("roll", 1.0)) == digest(h1)
+    with pytest.warns(CacheWarning, match=f"cache entry refused: .*{reason}.*; flown again"):
+        assert digest(fly("roll", 1.0)) == digest(h1)          # refused again, flown again
     assert digest(cache.load(h1.meta["cache_key"], h1.frames)) == digest(h1)

@@ -231,7 +231,9 @@ def test_a_cache_directory_that_cannot_be_made_is_skipped(tmp_path, monkeypatch)
     the translation is compiled and used, nothing is kept, the flight is the reference's."""
     (tmp_path / "file").write_text("not a directory")
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path / "file" / "translated"))
-    assert cached_flight() == cached_flight(fast_path=False)
+    with pytest.warns(CacheWarning, match="cannot create the cache directory: Not a directory; "
+                                          "translations are compiled every run"):
+        assert cached_flight() == cached_flight(fast_path=False)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
 
 
