@@ -24,7 +24,7 @@ the body rates of that attitude, p = phi' - psi' sin(theta), q = theta' cos(phi)
 cos(theta), r = psi' cos(phi) cos(theta) - theta' sin(phi), with the Euler rates by central
 differences over the frames (one-sided at the ends). The aircraft side (``aircraft``): its
 specific force at the program's pilot station (``History.aircraft`` fx_station..: the
-motion centroid, ``scenarios.CENTROID_X`` ahead of the c.g.) and body rates.
+motion centroid, ``kinematics.CENTROID_X`` ahead of the c.g.) and body rates.
 """
 from __future__ import annotations
 

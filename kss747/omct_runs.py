@@ -2,13 +2,13 @@
 three models flown on them.
 
 A test motion is an aircraft motion at the pilot reference point, the motion centroid
-``scenarios.CENTROID_X`` ahead of the c.g. (where ``History.aircraft`` holds the aircraft's
+``kinematics.CENTROID_X`` ahead of the c.g. (where ``History.aircraft`` holds the aircraft's
 cues): level flight at ``SPEED`` with zero pitch (so rest is every input zero but the cosines),
 plus a sinusoid in one axis, ``A w(t) sin(wt)``, whose envelope w rises from 0 to 1 as a raised
 cosine over ``fade_s`` (a switched-on sine would start the 200 s rotational washout with the
 whole response amplitude). A rotation turns the aircraft about the reference point (the c.g.
 moves so that the point does not); a translation moves point and c.g. together. The motion
-becomes the program's inputs by ``scenarios.derive_frames`` exactly as every kinematic
+becomes the program's inputs by ``kinematics.derive_frames`` exactly as every kinematic
 scenario does, and ``harness.fly`` / ``encode`` turn it into the input words.
 
 The models: the emulator (``harness.fly`` of each motion: its commanded cab motion, and the
@@ -103,7 +103,7 @@ def sine(t: np.ndarray, p: Plan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def motion(p: Plan) -> KM.Motion:
-    """The test's rigid-body motion of the c.g. at the frames (``scenarios.Motion``)."""
+    """The test's rigid-body motion of the c.g. at the frames (``kinematics.Motion``)."""
     t = KM.fine_times(p.seconds)
     tf = KM.at_frames(t)
     n = len(tf)

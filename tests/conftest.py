@@ -82,6 +82,15 @@ def bench(request, monkeypatch, tmp_path) -> Bench:
 
 
 @pytest.fixture
+def flight_cache(tmp_path, monkeypatch):
+    """A private, not yet existing flight cache directory (``KSS747_CACHE``): the flights of
+    the test are flown afresh and stored there, never in the user's cache."""
+    directory = tmp_path / "kss747"
+    monkeypatch.setenv("KSS747_CACHE", str(directory))
+    return directory
+
+
+@pytest.fixture
 def scenario_csv(tmp_path):
     """``scenario_csv(name)``: writes a valid scenario file ``tmp_path/name`` (the ``rest``
     scenario's required columns, 0.5 s) and returns its path."""

@@ -36,12 +36,6 @@ def flights():
     return out
 
 
-@pytest.fixture
-def tmp_cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_path))
-    return tmp_path
-
-
 def changes(flags):
     return np.flatnonzero(np.diff(flags.astype(int)))
 
@@ -255,7 +249,7 @@ def test_inputs_stay_inside_the_words_and_the_rescale_limits(flights, name):
 
 
 # -- determinism and the cache -----------------------------------------------------------------
-def test_two_flights_are_identical_also_in_a_fresh_process(tmp_cache):
+def test_two_flights_are_identical_also_in_a_fresh_process(flight_cache):
     h1 = fly("turbulence", 10.0, use_cache=False)
     h2 = fly("turbulence", 10.0, use_cache=False)
     assert digest(h1) == digest(h2)
@@ -273,16 +267,16 @@ def test_no_banner_reaches_our_output(capfd):
     assert out == "" and err == ""
 
 
-def test_cache_returns_the_identical_history(tmp_cache, monkeypatch):
+def test_cache_returns_the_identical_history(flight_cache, monkeypatch):
     h1 = fly("roll", 5.0)
-    assert [f.name for f in tmp_cache.iterdir()] == [f"flown-{h1.meta['cache_key']}.npz"]
-    monkeypatch.setattr(flown, "Flight", None)              # a cache hit must not fly
+    assert [f.name for f in flight_cache.iterdir()] == [f"flown-{h1.meta['cache_key']}.npz"]
+    monkeypatch.setattr(flown, "Session", None)              # a cache hit must not fly
     h2 = fly("roll", 5.0)
     assert digest(h1) == digest(h2) and h2.meta == h1.meta
     assert h2.aircraft.keys() == h1.aircraft.keys()
 
 
-def test_cache_is_keyed_by_every_parameter(tmp_cache, monkeypatch):
+def test_cache_is_keyed_by_every_parameter(flight_cache, monkeypatch):
     p = {"severity": 3, "seed": 1, "model": "milspec"}
     k = cache.cache_key("turbulence", 100, p)
     assert k != cache.cache_key("turbulence", 100, {**p, "seed": 2})
@@ -296,16 +290,16 @@ def test_cache_is_keyed_by_every_parameter(tmp_cache, monkeypatch):
     monkeypatch.setattr(cache, "CODE_VERSION", cache.CODE_VERSION + 1)
     assert k != cache.cache_key("turbulence", 100, p)
     monkeypatch.undo()
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_cache))
+    monkeypatch.setenv("KSS747_CACHE", str(flight_cache))
     a = fly("turbulence", 5.0, seed=1)
     b = fly("turbulence", 5.0, seed=2)
-    assert digest(a) != digest(b) and len(list(tmp_cache.glob("flown-*.npz"))) == 2
+    assert digest(a) != digest(b) and len(list(flight_cache.glob("flown-*.npz"))) == 2
     assert digest(fly("turbulence", 5)) == digest(a)        # defaults and 5 == 5.0 s: one key
-    assert len(list(tmp_cache.glob("*.npz"))) == 2
+    assert len(list(flight_cache.glob("*.npz"))) == 2
 
 
 @pytest.mark.parametrize("damage", ["truncate", "garbage", "flip", "other_key"])
-def test_a_damaged_cache_file_is_refused_and_flown_again(tmp_cache, damage):
+def test_a_damaged_cache_file_is_refused_and_flown_again(flight_cache, damage):
     h1 = fly("roll", 5.0)
     key = h1.meta["cache_key"]
     path = cache.path_for(key)

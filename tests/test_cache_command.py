@@ -20,12 +20,12 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from helpers.caches import OTHER_USER, ROOT, digest, translated_run
 from kss747.aircraft import cache, fly
 from kss747.cli import main
 from kss747.errors import OutputError
 from sigma2 import cache_entries, files
 from sigma2.errors import CacheWarning, SettingError
-from test_caches import OTHER_USER, ROOT, digest, translated_run
 
 REPO = Path(__file__).resolve().parents[1]
 HOUR_AGO = time.time() - 3600

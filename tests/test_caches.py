@@ -14,12 +14,9 @@ Every test points the caches at a temporary directory.
 """
 from __future__ import annotations
 
-import contextlib
-import hashlib
 import io
 import os
 import shutil
-import signal
 import stat
 import subprocess
 import sys
@@ -28,34 +25,22 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from helpers.caches import (
+    OTHER_USER,
+    ROOT,
+    digest,
+    hang_guard,
+    mode_of,
+    reference_run,
+    translated_run,
+    whole_entry,
+)
 from kss747.aircraft import cache, fly
 from kss747.errors import OutputError
-from sigma2 import files, isa, tiers, translate
+from sigma2 import files
 from sigma2.errors import CacheWarning, SourceError, UntrustedCache
-from sigma2.frames import run_frames
-from test_frames import CODE, DATA, machine_with, page0
 
-ROOT = os.geteuid() == 0
-OTHER_USER = 12345
 REPO = Path(__file__).resolve().parents[1]
-
-
-def mode_of(path) -> int:
-    return stat.S_IMODE(os.lstat(path).st_mode)
-
-
-@contextlib.contextmanager
-def hang_guard(seconds: int = 60):
-    """Fail (instead of hanging the suite) if the body blocks for ``seconds``."""
-    def hung(signum, frame):
-        raise AssertionError(f"blocked for {seconds} s")
-    previous = signal.signal(signal.SIGALRM, hung)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def plant(path: Path, kind: str, victim: Path | None = None) -> None:
@@ -179,40 +164,6 @@ def test_a_directory_in_place_of_an_entry_is_not_written_into(tmp_path):
 
 
 # ------------------------------------------------------------------ the translation cache
-PROGRAM = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 2)]
-
-
-def translated_run(directory) -> tuple:
-    """A small frame program flown translated (from its first instruction), its translation
-    compiled or loaded from the disk cache ``directory``; what it leaves."""
-    saved = (os.environ.get("SIGMA2_TRANSLATE_DIR"), translate._TRANSLATIONS, translate._LAST)
-    os.environ["SIGMA2_TRANSLATE_DIR"] = str(directory)
-    translate._TRANSLATIONS, translate._LAST = translate.OrderedDict(), translate.OrderedDict()
-    try:
-        m = machine_with(PROGRAM, [], translate_after=0)
-        run = run_frames(m, CODE, CODE + len(PROGRAM), [DATA], np.arange(5).reshape(5, 1) * 7,
-                         [DATA + 2], fast=True)
-        assert tiers.ran_translated(m)
-        return run.recorded.tolist(), run.counts.tolist()
-    finally:
-        if saved[0] is None:
-            del os.environ["SIGMA2_TRANSLATE_DIR"]
-        else:
-            os.environ["SIGMA2_TRANSLATE_DIR"] = saved[0]
-        translate._TRANSLATIONS, translate._LAST = saved[1:]
-
-
-def reference_run() -> tuple:
-    m = machine_with(PROGRAM, [])
-    run = run_frames(m, CODE, CODE + len(PROGRAM), [DATA], np.arange(5).reshape(5, 1) * 7,
-                     [DATA + 2], fast=False)
-    return run.recorded.tolist(), run.counts.tolist()
-
-
-def whole_entry(path: Path) -> bool:
-    data = path.read_bytes()
-    return (stat.S_ISREG(os.lstat(path).st_mode) and mode_of(path) == 0o600 and len(data) > 32
-            and hashlib.sha256(data[32:]).digest() == data[:32])
 
 
 def object_code_entry(directory: Path) -> Path:
@@ -261,9 +212,9 @@ def test_a_translation_cache_others_can_write_is_not_used(tmp_path):
 RANDOM_CODE = """
 import hashlib, os, sys
 sys.path.insert(0, {tests!r})
-import test_caches
+from helpers import caches
 directory = sys.argv[1]
-test_caches.translated_run(directory)                 # the entry, then its bytes replaced:
+caches.translated_run(directory)                      # the entry, then its bytes replaced:
 (name,) = [n for n in os.listdir(directory) if n.startswith("blocks-")]
 body = bytes(range(256)) * 64                         # not object code, a correct SHA-256
 path = os.path.join(directory, name)
@@ -272,7 +223,7 @@ with open(path, "wb") as f:
     f.write(hashlib.sha256(body).digest() + body)
 os.chmod(path, int(sys.argv[2], 8))
 os.chmod(directory, int(sys.argv[3], 8))
-print(test_caches.translated_run(directory) == test_caches.reference_run())
+print(caches.translated_run(directory) == caches.reference_run())
 """
 
 
@@ -294,16 +245,6 @@ def test_random_code_with_a_correct_hash_is_not_loaded_from_an_untrusted_cache(
 
 
 # ------------------------------------------------------------------ the flight cache
-def digest(h) -> str:
-    parts = [h.t, *h.si.values(), *h.discretes.values(), *h.aircraft.values()]
-    return hashlib.sha256(b"".join(np.ascontiguousarray(x).tobytes() for x in parts)).hexdigest()
-
-
-@pytest.fixture
-def flight_cache(tmp_path, monkeypatch) -> Path:
-    directory = tmp_path / "kss747"
-    monkeypatch.setenv("KSS747_CACHE", str(directory))
-    return directory
 
 
 def test_the_flight_cache_is_made_private(flight_cache):

@@ -235,7 +235,7 @@ def test_ctrl_c_leaves_every_old_file_or_every_new_one_and_no_temporary(tmp_path
     """Reproducer: Ctrl-C during a long `fly --out --csv --plot` left a mix of new and old
     files. The child says "running" from inside the run (a handshake, never a sleep) and waits
     for the parent's SIGINT."""
-    from test_sigint import interrupt
+    from helpers.sigint import interrupt
     old = olds(tmp_path, "prev.npz", "prev.csv", "prev.png")
     script = hold_at(*where) + textwrap.dedent("""
         import contextlib

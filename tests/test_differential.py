@@ -5,6 +5,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from helpers.words import EDGE, WORD
 from sigma2 import Machine, MachineFault, isa
 
 AT = 0x4000
@@ -109,14 +110,6 @@ def test_breakpoint_semantics_agree():
         assert (m.p, m.instructions) == (AT + 1, 1)
         assert m.run(until=AT + 1, max_instructions=1000, fast=fast).value == "breakpoint"
         assert (m.p, m.instructions) == (AT + 1, 4)
-
-
-EDGE = st.sampled_from([0, 1, 0x7FFF, 0x8000, 0xFFFF, 0x10C0, 0x00C0, 0x0042, 0x1042, 0x2C00,
-                        0x7F76, 0x5020, 0x4BFF, 0x67FE, 0x20BF, 0x23FF])
-WORD = st.one_of(st.integers(0, 0xFFFF), EDGE,
-                 st.integers(0, 0xFFF).map(lambda v: 0x7000 | v),     # COPY
-                 st.integers(0, 0x3FF).map(lambda v: 0x2000 | v),     # shifts
-                 st.integers(0, 0xFF))                                # WD codes
 
 
 def handled_machine(size, words, at, regs, ov, c, extra, handlers, log) -> Machine:

@@ -29,11 +29,7 @@ from kss747.aircraft.model import G0
 from kss747.aircraft.pilots import LOOPS
 from kss747.kinematics import CENTROID_X
 
-
-@pytest.fixture(autouse=True)
-def tmp_cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_path))
-    return tmp_path
+pytestmark = pytest.mark.usefixtures("flight_cache")     # every flight flown afresh
 
 
 @pytest.fixture(scope="module")

@@ -22,12 +22,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from helpers.caches import hang_guard, mode_of, reference_run, translated_run, whole_entry
+from helpers.npz import archive, good_members, npy
 from kss747 import scenario_files as SF
 from kss747 import scenarios as S
 from kss747.aircraft import cache, fly
 from sigma2.errors import CacheWarning
-from test_caches import hang_guard, mode_of, reference_run, translated_run, whole_entry
-from test_npz_files import archive, good_members, npy
 
 FUZZ = settings(max_examples=150, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

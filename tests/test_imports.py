@@ -4,6 +4,7 @@ edge; the graph must have no cycle."""
 from __future__ import annotations
 
 import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -163,4 +164,22 @@ def test_imports_inside_functions_are_commented_deferrals():
     bad = [f"{path.relative_to(ROOT)}:{line}: {text.strip()}"
            for path in module_files().values() for line, module, text in inner_imports(path)
            if module not in DEFERRED or ("#" not in text and not path.name == "plots.py")]
+    assert not bad, bad
+
+
+def test_no_test_module_imports_another():
+    """Issue 20 point 4: what several test modules share is a fixture of ``tests/conftest.py``
+    or a module of ``tests/helpers`` (or a helper module such as ``tests/interrupting.py``),
+    never another test module."""
+    tests = {p.stem for p in (ROOT / "tests").glob("test_*.py")}
+    bad = []
+    for path in sorted((ROOT / "tests").rglob("*.py")):
+        text = path.read_text(encoding="utf-8")
+        for node in ast.walk(ast.parse(text, str(path))):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            bad += [f"{path.relative_to(ROOT)}:{node.lineno}: {n}" for n in names
+                    if n.split(".")[0] in tests]
+        bad += [f"{path.relative_to(ROOT)}: {m}" for m in re.findall(r"^import (test_\w+)", text,
+                                                                   re.M) if m in tests]
     assert not bad, bad

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from helpers.npz import archive, good_members, npy
 from kss747 import cli, npzfile
 from kss747 import scenario_files as SF
 from kss747 import scenarios as S
@@ -24,20 +25,6 @@ from kss747.aircraft import cache, fly
 from sigma2.errors import CacheWarning, SourceError
 
 LOCAL, CENTRAL, END = b"PK\x03\x04", b"PK\x01\x02", b"PK\x05\x06"
-
-
-def npy(array) -> bytes:
-    buffer = io.BytesIO()
-    np.lib.format.write_array(buffer, np.asarray(array))
-    return buffer.getvalue()
-
-
-def archive(members: dict[str, bytes], method: int = zipfile.ZIP_STORED) -> bytes:
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w", method) as z:
-        for name, data in members.items():
-            z.writestr(name, data)
-    return buffer.getvalue()
 
 
 def headers(data: bytes) -> list[tuple[int, int]]:
@@ -66,13 +53,6 @@ def patched(data: bytes, *, flags: int = 0, method: int | None = None,
         if size is not None:
             struct.pack_into("<I", out, base + 22, size)
     return bytes(out)
-
-
-def good_members(n: int = 4) -> dict[str, bytes]:
-    """A scenario of ``n`` frames, every required column zero but the cosines (1)."""
-    ones = {"VCSAB", "VCSB", "VCSPB"}
-    return {f"{name}.npy": npy(np.full(n, 1.0 if name in ones else 0.0))
-            for name in SF.REQUIRED_COLUMNS}
 
 
 def zeros_bomb(inflated: int) -> bytes:

@@ -15,9 +15,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+from helpers.caches import translated_run
 from kss747.aircraft import cache, fly
 from sigma2 import translate
-from test_caches import translated_run
 
 REPO = Path(__file__).resolve().parents[1]
 FLOWN = [cache.path_for(cache.cache_key(name, 10, {})).name for name in ("roll", "touchdown")]

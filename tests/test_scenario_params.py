@@ -146,13 +146,6 @@ REFUSED = [
 ]
 
 
-@pytest.fixture
-def flight_cache(tmp_path, monkeypatch):
-    where = tmp_path / "flights"
-    monkeypatch.setenv("KSS747_CACHE", str(where))
-    return where
-
-
 @pytest.mark.parametrize("command", ["fly", "timing", "compare"])
 @pytest.mark.parametrize("given, message", REFUSED)
 def test_a_bad_param_is_one_usage_error_and_nothing_is_flown(flight_cache, command, given,

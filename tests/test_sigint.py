@@ -8,23 +8,18 @@ the parent has sent SIGINT and then a line on its standard input, so the signal 
 during the run, whatever the engine could have finished in the meantime."""
 from __future__ import annotations
 
-import os
-import signal
-import subprocess
 import sys
 import textwrap
-import time
 
 import pytest
 from click.testing import CliRunner
 
+from helpers.sigint import PROMPT_S, interrupt
 from sigma2 import Machine, cli, isa, machine
 from sigma2.state import StopReason
 
 LOOP = 0x0400
 SPIN = isa.memory_word(isa.OP_B, 0, relative=True)              # B $
-PATIENCE_S = 120          # start-up (imports, numba cache) on a loaded machine
-PROMPT_S = 10             # from SIGINT to exit: the loop returns every 10^7 instructions
 
 HANDSHAKE = textwrap.dedent("""
     import sys
@@ -66,27 +61,6 @@ CHILD = HANDSHAKE + textwrap.dedent(f"""
         # B $: one memory cycle per instruction, P back at the loop (ISA.md 8)
         print("interrupted", m.p, m.instructions, m.cycles, flush=True)
 """)
-
-
-def interrupt(args: list[str]) -> tuple[int, str, float]:
-    """Start a child, wait for its "running" line (said from inside its run), SIGINT it, then
-    let it go on; (exit status, stdout, seconds from the signal to the exit)."""
-    child = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + PATIENCE_S
-        line = child.stdout.readline()
-        assert line.strip() == "running" and time.monotonic() < deadline, line
-        os.kill(child.pid, signal.SIGINT)
-        sent = time.monotonic()
-        child.stdin.write("go on\n")
-        child.stdin.flush()
-        out, err = child.communicate(timeout=PROMPT_S)
-        return child.returncode, out + err, time.monotonic() - sent
-    finally:
-        if child.poll() is None:
-            child.kill()
-            child.wait()
 
 
 @pytest.mark.parametrize("how", ["fast", "reference", "frames"])

@@ -10,13 +10,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from helpers.frames import CODE, DATA, fly, page0, words_strategy
+from helpers.translated import machine_with
+from helpers.words import EDGE, WORD
 from sigma2 import Machine, MachineFault, blocks, fast, isa, job, tiers, translate
 from sigma2.errors import ArgumentError, ArgumentTypeError
 from sigma2.frames import run_frames
 from sigma2.state import MAX_BUDGET
-from test_differential import EDGE, WORD
-from test_frames import CODE, DATA, fly, page0, words_strategy
-from test_frames import machine_with as frame_machine
 
 OUT = 0x8000            # the operations program's results (X2-based stores)
 BASES = 0xA0            # page-zero cells holding X2 bases OUT, OUT + 256, ...
@@ -30,11 +30,6 @@ SHIFT_COUNTS = (0, 1, 2, 7, 15, 16, 17, 30, 31)
 def translated(tmp_path, monkeypatch):
     """Every translation of these tests is compiled into tmp_path."""
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
-
-
-def machine_with(program, log, translate_after=0) -> Machine:
-    """``test_frames.machine_with``, translated from its first instruction on by default."""
-    return frame_machine(program, log, translate_after)
 
 
 def flown(program, how, inputs, words, records, ranges, budget, setup=None, translate_after=0):

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from helpers.views import achieved, arrays, saved_flight, view, with_arrays
 from kss747 import harness
 from kss747 import platform as pf
 from kss747 import variables as V
@@ -21,20 +22,6 @@ from kss747.view import channels, flightfile, packing, page_data, page_html, rea
 
 SIZE_BOUND = 10 * 2**20
 """bytes: the largest page of a flight-hour (issue 24: under 10 MB)."""
-
-
-def view(*args):
-    return CliRunner().invoke(main, ["view", *args])
-
-
-def saved_flight(path, scenario="aileron-step", seconds=20.0, achieved_motion=False):
-    """A flight as ``kss747 fly --out`` saves it; without ``achieved_motion`` its ``achieved_``
-    arrays left out (a file of ``fly`` before issue 22, or of another tool)."""
-    path.write_bytes(harness.npz_bytes(harness.fly(scenario, seconds)))
-    if not achieved_motion:
-        a = arrays(path)
-        np.savez(path, **{n: x for n, x in a.items() if not n.startswith("achieved_")})
-    return path
 
 
 @pytest.fixture(scope="module")
@@ -47,31 +34,6 @@ def page_json(text: str) -> dict:
     found = re.search(r'<script type="application/json" id="kss-data">(.*?)</script>', text,
                       re.S)
     return json.loads(found.group(1))
-
-
-def arrays(path) -> dict:
-    with np.load(path, allow_pickle=False) as z:
-        return {n: z[n] for n in z.files}
-
-
-def with_arrays(tmp_path, source, name, change) -> str:
-    """A copy of the flight file ``source`` as ``name``, its arrays through ``change``."""
-    a = arrays(source)
-    change(a)
-    out = tmp_path / name
-    np.savez(out, **a)
-    return str(out)
-
-
-def achieved(a: dict) -> None:
-    """Achieved motion for a test: the commands two frames late, their legs."""
-    poses = np.stack([a[s] for s in V.MOTION_BLOCK], axis=1)
-    late = np.vstack([poses[:1], poses[:1], poses[:-2]])
-    legs = pf.leg_lengths(late)
-    for i, axis in enumerate(pf.AXES):
-        a[f"achieved_{axis}"] = late[:, i]
-    for i in range(6):
-        a[f"achieved_leg{i + 1}"] = legs[:, i]
 
 
 def test_the_page_holds_every_frame_words_exactly_the_rest_as_float32(flight_file):

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from test_view import achieved, arrays, saved_flight, view, with_arrays
+from helpers.views import achieved, arrays, saved_flight, view, with_arrays
 
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",

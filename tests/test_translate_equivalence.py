@@ -16,12 +16,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from helpers.frames import CODE, DATA, fly, page0
+from helpers.translated import machine_with
 from sigma2 import Machine, blocks, codegen, fast, isa, jit, kernels, state, translate
 from sigma2 import job as layout
 from sigma2.errors import CacheWarning, Sigma2Error
 from sigma2.frames import run_frames
-from test_frames import CODE, DATA, fly, page0
-from test_translate import machine_with
 
 
 @pytest.fixture(autouse=True)
@@ -171,7 +171,7 @@ FLIGHT = f"""
 import numpy as np
 from sigma2 import isa
 from sigma2.frames import run_frames
-from test_frames import machine_with
+from helpers.frames import machine_with
 m = machine_with({CACHED}, [], 0)
 run = run_frames(m, {CODE}, {CODE + len(CACHED)}, [{DATA}], np.arange(9).reshape(9, 1) * 4099,
                  [{DATA + 2}, {DATA + 3}], fast=True)
