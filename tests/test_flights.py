@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from kss747.aircraft import SECONDS, flown, loading, model, pilots, station, variant
+from kss747.aircraft import SECONDS, flown, loading, model, pilots, progress, station, variant
 from kss747.aircraft.model import G0
 from kss747.aircraft.pilots import LOOPS
 from kss747.scenarios import CENTROID_X
@@ -135,10 +135,10 @@ def test_the_shipped_variant_is_what_the_generator_writes():
 
 
 def test_a_long_flight_reports_its_progress(monkeypatch):
-    monkeypatch.setattr(flown, "SHOW_PROGRESS_FRAMES", 50)
+    monkeypatch.setattr(progress, "SHOW_PROGRESS_FRAMES", 50)
     monkeypatch.setattr(model, "PROGRESS_FRAMES", 40)
     seen = []
-    with flown.reporting(lambda done, total: seen.append((done, total))):
+    with progress.reporting(lambda done, total: seen.append((done, total))):
         flown.fly("roll", 5.0)                                      # 100 frames, 99 flown
         flown.fly("roll", 5.0)                                      # cached: no report
         flown.fly("roll", 2.0)                                      # short: no report
@@ -151,7 +151,7 @@ def test_the_cli_shows_the_aircraft_bar_for_a_long_fresh_flight(monkeypatch):
     from click.testing import CliRunner
 
     from kss747.cli import main
-    monkeypatch.setattr(flown, "SHOW_PROGRESS_FRAMES", 50)
+    monkeypatch.setattr(progress, "SHOW_PROGRESS_FRAMES", 50)
     result = CliRunner().invoke(main, ["fly", "--scenario", "roll", "--seconds", "5"])
     assert result.exit_code == 0 and "aircraft" in result.stderr
     again = CliRunner().invoke(main, ["fly", "--scenario", "roll", "--seconds", "5"])
