@@ -4,6 +4,7 @@
 import re
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from kss747 import harness, motout
@@ -18,6 +19,7 @@ def fly(*args):
     return result.output
 
 
+@pytest.mark.slow
 def test_fly_reports_the_achieved_stroke_and_the_limiting():
     """touchdown: the commands would drive a leg 179 % of the way to a stroke end; the base
     achieves 82 %; MOTOUT's soft stop and leg speed acted, and the base's velocity limit."""

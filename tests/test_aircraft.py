@@ -249,6 +249,7 @@ def test_inputs_stay_inside_the_words_and_the_rescale_limits(flights, name):
 
 
 # -- determinism and the cache -----------------------------------------------------------------
+@pytest.mark.slow
 def test_two_flights_are_identical_also_in_a_fresh_process(flight_cache):
     h1 = fly("turbulence", 10.0, use_cache=False)
     h2 = fly("turbulence", 10.0, use_cache=False)

@@ -1,5 +1,7 @@
 """Round trip: every one of the 65,536 words, disassembled and re-assembled at the same
 address, gives the same word (issue 3). One assembly of one source holding all of them."""
+import pytest
+
 from sigma2.asm import assemble_lines
 from sigma2.disasm import disassemble
 
@@ -9,6 +11,7 @@ def address_of(word: int) -> int:
     return (word * 40503 + 12345) & 0xFFFF
 
 
+@pytest.mark.slow
 def test_every_word_round_trips_through_disasm_and_asm():
     lines = ["RT CSECT"]
     for word in range(0x10000):

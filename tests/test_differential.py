@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -37,6 +38,7 @@ def assert_same(a: Machine, b: Machine, steps: int):
         np.testing.assert_array_equal(getattr(snap_a, key), getattr(snap_b, key), err_msg=key)
 
 
+@pytest.mark.slow
 def test_every_word_executes_identically_on_both_interpreters():
     """All 65,536 words, one step each, from random registers and indicators over one random
     memory that both machines carry forward (compared whole after every step)."""

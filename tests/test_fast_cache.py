@@ -209,6 +209,7 @@ def test_a_flight_cut_into_slices_is_the_same_flight(monkeypatch, slice_size):
 
 
 # ---------------------------------------------------------------- the KSS frame loop, both ways
+@pytest.mark.slow
 @pytest.mark.parametrize("inputs", ["liftoff", "random"])
 def test_300_kss_frames_agree_on_both_interpreters(inputs):
     """Speed changed nothing (issue 13): 300 frames of the KSS image through run_frames, with

@@ -191,6 +191,7 @@ def test_a_full_standard_output_is_a_message_not_a_traceback():
     assert proc.stderr == "Error: standard output: No space left on device\n"
 
 
+@pytest.mark.slow
 def test_a_run_over_a_second_shows_a_progress_bar_on_stderr():
     """README `kss747 fly`: beyond 100 frames on the reference path a progress bar on stderr
     (stdout keeps the summary alone)."""

@@ -261,6 +261,7 @@ def test_local_and_local_cluster_give_identical_tables(tmp_path):
     assert set(local.table.column("status")) == {"ok"}
 
 
+@pytest.mark.slow
 def test_cli_runs_the_readme_example_locally_and_on_a_local_cluster(tmp_path):
     """``kss747 sweep docs/sweep-example.toml`` (README "Sweeps") writes one table, locally
     and with --dask on a LocalCluster, and the two files are the same bytes."""

@@ -157,6 +157,7 @@ def operations_program() -> Program:
     return prog
 
 
+@pytest.mark.slow
 def test_every_operation_agrees_with_the_interpreter():
     """The translated code (``semantics.execute`` linked in, each word's fields folded):
     each operation, for every shift type and COPY code, over 300 frames of random operands

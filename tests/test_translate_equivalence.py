@@ -250,6 +250,7 @@ def test_no_home_directory_means_no_disk_cache(tmp_path, monkeypatch):
     assert cached_flight() == cached_flight(fast_path=False)
 
 
+@pytest.mark.slow
 def test_two_processes_compile_one_code_at_once(tmp_path):
     """Two processes translating the same new code into one cache directory at the same
     time: both fly it as this process's reference does, and the directory ends with one

@@ -122,6 +122,7 @@ def test_the_page_fetches_nothing(flight_file):
     assert text.count("<script") == 2 and text.count("</script>") == 2
 
 
+@pytest.mark.slow
 def test_a_flight_hour_page_is_under_10_mb_and_keeps_every_frame(tmp_path):
     """The noisiest named scenario (``turbulence``: moderate turbulence, JSBSim) for an hour,
     as ``kss747 fly --out`` saves it (with the achieved motion)."""
