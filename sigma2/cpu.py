@@ -93,17 +93,19 @@ PREPARE = {isa.KIND_MEMORY: prepare_memory, isa.KIND_JUMP: prepare_jump,
 
 
 # ------------------------------------------------------------------ the step
-def execute(m: MachineState, handler: int, word: int, ea: int) -> int:
-    """``semantics.execute`` on the machine's registers (P already P_instr + 1), its store
-    written; returns the shift positions (for the timing model)."""
+def execute(m: MachineState, handler: int, word: int, ea: int) -> tuple[int, int]:
+    """``semantics.execute_counted`` on the machine's registers (P already P_instr + 1), its
+    store written; returns the shift positions (for the timing model) and the events (for a
+    profile, ``semantics.EVENTS``)."""
     regs, flags = m.regs, m.flags
     ew = int(m.mem[ea]) if handler in semantics.READS else 0
     (regs[P], regs[L], regs[T], regs[X1], regs[X2], regs[E], regs[A], flags[OV], flags[C], store,
-     positions) = semantics.execute(handler, word, ea, ew, *(int(regs[r]) for r in REGISTERS),
-                                    int(flags[OV]), int(flags[C]))
+     positions, events) = semantics.execute_counted(
+        handler, word, ea, ew, *(int(regs[r]) for r in REGISTERS), int(flags[OV]),
+        int(flags[C]))
     if handler in semantics.STORES:
         m.mem[ea] = store
-    return positions
+    return positions, events
 
 
 def step(m: MachineState) -> StepCost:
@@ -121,13 +123,14 @@ def step(m: MachineState) -> StepCost:
     m.regs[P] = (p + 1) & isa.WORD_MASK
     if callable(handler):               # the embedding program's direct-control handler
         handler(m)
-        positions = 0
+        positions = events = 0
     else:
-        positions = execute(m, handler, word, ea)
+        positions, events = execute(m, handler, word, ea)
     cost = (1, instruction_cycles(dec), dec.op == isa.OP_MUL, dec.op == isa.OP_DIV, positions)
     m.counts += cost
     if m.profile is not None:
         m.profile[p] += cost
+        m.events[p] += [(events >> k) & 1 for k in range(semantics.N_EVENTS)]
     return cost
 
 

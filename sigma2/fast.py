@@ -7,7 +7,7 @@ fetch there) and executes with ``semantics.execute``, both compiled inline: its 
 (``_STEP``) is made from ``semantics.HANDLERS``, one case per handler, each ``execute``
 specialised to its handler; registers, indicators and counters are local variables, written
 back on every return. One compiled loop (``_run``, in ``LOOPS`` without and with the
-per-address profile) serves ``Machine.run`` and ``frames.run_frames`` alike (``tiers.drive``).
+per-address profile, which counts ``semantics.EVENTS`` too) serves ``Machine.run`` and ``frames.run_frames`` alike (``tiers.drive``).
 Its on-disk cache is stamped with the sources compiled in (``jit.StampedLocator``), so it
 never runs a stale copy of them.
 
@@ -72,36 +72,51 @@ def _end_segment(total, frame_counts, frame, slot, instructions, cycles, muls, d
         row[N_SHIFT] += shifts
 
 
-def _step(handlers: tuple[int, ...]):
+def _step(handlers: tuple[int, ...], counted: bool):
     """The loop's execution step, one case per handler of ``handlers`` (the loop's dispatch,
     made from ``semantics.HANDLERS``): ``semantics.execute`` with the handler a constant (so
     that LLVM folds it to that handler's case) and the counts it adds (MULs, DIVs, shift
     positions). ``step(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c, muls, divs, shifts)``
-    returns the registers, indicators and counts after the instruction, the word to store and
-    whether to store it. (No array goes through the cases: numba counts references to an
-    array passed on, which costs more than the whole step.)"""
+    returns the registers, indicators and counts after the instruction, the word to store,
+    whether to store it and, if ``counted`` (the profiled loop), the instruction's events
+    (``semantics.execute_counted``; else 0). (No array goes through the cases: numba counts
+    references to an array passed on, which costs more than the whole step.)"""
     h = handlers[0]
     stores = int(h in semantics.STORES)
     mul, div = int(h == isa.OP_MUL), int(h == isa.OP_DIV)
-    rest = _step(handlers[1:]) if len(handlers) > 1 else None
+    rest = _step(handlers[1:], counted) if len(handlers) > 1 else None
 
     def step(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c, muls, divs, shifts):
         if rest is None or handler == h:
-            p, l, t, x1, x2, e, a, ov, c, store, positions = semantics.execute(
-                h, w, ea, ew, p, l, t, x1, x2, e, a, ov, c)
+            if counted:
+                p, l, t, x1, x2, e, a, ov, c, store, positions, events = (
+                    semantics.execute_counted(h, w, ea, ew, p, l, t, x1, x2, e, a, ov, c))
+            else:
+                p, l, t, x1, x2, e, a, ov, c, store, positions = semantics.execute(
+                    h, w, ea, ew, p, l, t, x1, x2, e, a, ov, c)
+                events = 0
             return (p, l, t, x1, x2, e, a, ov, c, muls + mul, divs + div, shifts + positions,
-                    store, stores)
+                    store, stores, events)
         return rest(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c, muls, divs, shifts)
     return register_jitable(forceinline=True)(step)
 
 
-_STEP = _step(semantics.HANDLERS)
+_STEPS = (_step(semantics.HANDLERS, False), _step(semantics.HANDLERS, True))
+"""The step of the loop without and with the profile."""
+
+
+@njit(cache=True, inline="always")
+def _tally_events(table, row, events):
+    """Add one instruction's events (``semantics.EVENTS`` bits) to ``table[row]``."""
+    for k in range(table.shape[1]):
+        table[row, k] += (events >> k) & 1
 
 
 def _compiled_loop(profiling: bool):
     """The compiled loop, with or without the per-address profile: ``profiling`` is a constant
     of the closure, so the loop without it has no test for it (numba keys its on-disk cache by
     the closure's values too)."""
+    step = _STEPS[profiling]
 
     @njit(cache=True)
     def _run(job, slice_size):
@@ -111,7 +126,8 @@ def _compiled_loop(profiling: bool):
         return; the counts per range are added up at each change of range (and frame end), not per
         instruction."""
         mem, regs, flags, cache, control = job.mem, job.regs, job.flags, job.cache, job.control
-        slot_of, frame_counts, profile = job.slot_of, job.frame_counts, job.profile
+        slot_of, frame_counts, profile, events_of = (job.slot_of, job.frame_counts, job.profile,
+                                                     job.events)
         until, budget = control[UNTIL], control[BUDGET]
         frame, executed, ranging = control[FRAME], control[EXECUTED], control[RANGING] != 0
         n = mem.shape[0]
@@ -185,9 +201,9 @@ def _compiled_loop(profiling: bool):
                     # ---- execute (ISA.md 5: P := P_instr + 1 first)
                     here_p, shifted = p, n_shift
                     ew = np.int64(mem[np.uint64(ea if ea < n else 0)])  # (for READS handlers)
-                    p, l, t, x1, x2, e, a, ov, c, n_mul, n_div, n_shift, store, stores = _STEP(
-                        handler, w, ea, ew, (p + 1) & MASK, l, t, x1, x2, e, a, ov, c, n_mul,
-                        n_div, n_shift)
+                    (p, l, t, x1, x2, e, a, ov, c, n_mul, n_div, n_shift, store, stores,
+                     events) = step(handler, w, ea, ew, (p + 1) & MASK, l, t, x1, x2, e, a, ov,
+                                    c, n_mul, n_div, n_shift)
                     if stores:
                         mem[np.uint64(ea)] = store
                     # ---- count
@@ -195,6 +211,7 @@ def _compiled_loop(profiling: bool):
                     n_cyc += cost
                     if profiling:
                         _tally(profile, here_p, cost, n_shift - shifted, w >> 12)
+                        _tally_events(events_of, here_p, events)
                     executed += 1
                     if p == until:
                         break

@@ -78,5 +78,5 @@ FRAME_STEPS = (job.begin_frame, job.end_frame)
 """A frame's start and end, compiled into both loops (whose caches ``fast.py`` and
 ``translate.py`` stamp with ``job.py``)."""
 for _kernel in KERNELS + FRAME_STEPS + (semantics.read_register, semantics.write_register,
-                                        semantics.execute):
+                                        semantics.execute, semantics.execute_counted):
     register_jitable(forceinline=True)(_kernel)

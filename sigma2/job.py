@@ -4,7 +4,7 @@ A job is a flight of frames (``frames.run_frames``) or a single open-ended one
 (``Machine.run``). Both compiled engines, the interpreter (``fast.py``) and the translated code
 (``translate.py``), take one ``Job`` and a slice size and return a status; ``tiers.drive`` is
 the one loop around them. The arrays are the machine's own (``mem``, ``regs``, ``flags``,
-``counts``, ``profile``) and the flight's (inputs written before each frame, memory recorded
+``counts``, ``profile``, ``events``) and the flight's (inputs written before each frame, memory recorded
 after it, counts per frame and address range), all C-contiguous; ``control`` holds the
 scalars, read by a call on entry and written back on return:
 
@@ -26,7 +26,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from sigma2 import predecode
+from sigma2 import predecode, semantics
 from sigma2.state import N_COUNTERS, MachineState
 
 START, UNTIL, BUDGET, FRAME, EXECUTED, RANGING = range(6)
@@ -43,6 +43,7 @@ class Job(NamedTuple):
     flags: np.ndarray             # int64[2]: OV, C
     counts: np.ndarray            # int64[N_COUNTERS]: the machine's counters
     profile: np.ndarray           # int64[n, N_COUNTERS], or [1, N_COUNTERS] unused
+    events: np.ndarray            # int64[n, N_EVENTS] (semantics.EVENTS), or [1, ..] unused
     cache: np.ndarray             # int64[n]: predecode.decode_cache(n)
     slot_of: np.ndarray           # int64[n]: the range slot of each address
     frame_counts: np.ndarray      # int64[F, slots, N_COUNTERS]
@@ -78,6 +79,7 @@ def end_frame(job: Job, frame: int) -> None:
 
 
 NO_PROFILE = np.zeros((1, N_COUNTERS), dtype=np.int64)
+NO_EVENTS = np.zeros((1, semantics.N_EVENTS), dtype=np.int64)
 NO_ADDRESSES = np.zeros(0, dtype=np.int64)
 NO_WORDS = np.zeros((1, 0), dtype=np.uint16)
 _NO_RANGES: dict[int, np.ndarray] = {}
@@ -93,8 +95,9 @@ def _no_ranges(memory_words: int) -> np.ndarray:
 def _job(m: MachineState, slot_of, frame_counts, inputs, words, records, recorded,
          start: int, until: int, budget: int, executed: int, ranging: bool) -> Job:
     control = np.array([start, until, budget, 0, executed, int(ranging)], dtype=np.int64)
-    profile = NO_PROFILE if m.profile is None else m.profile
-    return Job(m.mem, m.regs, m.flags, m.counts, profile, predecode.decode_cache(m.memory_words),
+    profile, events = (NO_PROFILE, NO_EVENTS) if m.profile is None else (m.profile, m.events)
+    return Job(m.mem, m.regs, m.flags, m.counts, profile, events,
+               predecode.decode_cache(m.memory_words),
                slot_of, frame_counts, inputs, words, records, recorded, control)
 
 

@@ -9,7 +9,10 @@ one (``fast.py``) work on the very same storage:
 - ``counts``: int64[N_COUNTERS], indexed by ``state.Counter``: instructions, memory cycles,
   MULs, DIVs, shift positions (the inputs of the timing model, ``timing.py``);
 - ``profile``: None, or after ``enable_profile()`` int64[memory_words, N_COUNTERS], the same
-  counts by instruction address (per-range time accounting, ``timing.range_microseconds``).
+  counts by instruction address (per-range time accounting, ``timing.range_microseconds``);
+- ``events``: None, or with the profile int64[memory_words, N_EVENTS]: by instruction address,
+  the instructions whose own result set OV and the shifts that lost significant bits
+  (``semantics.EVENTS``, counted by the reference and the compiled interpreter alike).
 
 These are the raw arrays, under numpy's rules (``m.regs[7] = 70000`` raises, but a float is
 truncated and a numpy integer of another type wraps). The methods and properties check their
@@ -23,7 +26,7 @@ from typing import Callable
 
 import numpy as np
 
-from sigma2 import checks, cpu, interrupts, isa, job
+from sigma2 import checks, cpu, interrupts, isa, job, semantics
 from sigma2.errors import ArgumentError
 from sigma2.image import Image, read_image
 from sigma2.state import (MAX_BUDGET, N_COUNTERS, N_FLAGS, Counter, Counts, Flag, Snapshot,
@@ -63,6 +66,7 @@ class Machine:
         self.flags = np.zeros(N_FLAGS, dtype=np.int64)
         self.counts = np.zeros(N_COUNTERS, dtype=np.int64)
         self.profile: np.ndarray | None = None
+        self.events: np.ndarray | None = None
         self.direct_handlers: dict[tuple[int, int], DirectHandler] = {}
 
     # ------------------------------------------------------------ registers and indicators
@@ -129,8 +133,10 @@ class Machine:
         return self.timing.microseconds(self.counts)
 
     def enable_profile(self) -> None:
-        """Start (or restart from zero) counting per instruction address."""
+        """Start (or restart from zero) counting per instruction address: ``profile`` and
+        ``events``."""
         self.profile = np.zeros((self.memory_words, N_COUNTERS), dtype=np.int64)
+        self.events = np.zeros((self.memory_words, semantics.N_EVENTS), dtype=np.int64)
 
     def register(self, name: str) -> int:
         """A register by its assembler name (Z P L T X B E A, X1 / X2 or 0-7, either case)."""

@@ -18,6 +18,11 @@ instructions; the arithmetic is ``alu.py``'s.
 and returns ``(p, l, t, x1, x2, e, a, ov, c, store, positions)``: the registers after the
 instruction, the word to store at EA (for the classes in ``STORES``) and the shift positions
 (counted for the timing model). All are ints (words 0..FFFF, indicators 0/1).
+
+``execute_counted`` is the same function with a twelfth result, ``events``: the bits of
+``EVENTS`` that the instruction raised, what a per-address profile counts (``Machine.events``).
+``execute`` is it with ``events`` dropped, so the engines that do not count (the unprofiled
+loop, the translated code) compile the events away.
 """
 from __future__ import annotations
 
@@ -34,6 +39,16 @@ READS = frozenset(c.op for c in isa.CLASSES if c.kind == isa.KIND_MEMORY)
 STORES = frozenset((isa.OP_STA, isa.OP_IM))
 """Handlers that write their result to M[EA] (``store``)."""
 RCPY_CODE = isa.COPY_CODE_BY_NAME["RCPY"]
+EVENTS = ("overflow", "shift_loss")
+"""What a profile counts per address, column k for bit ``1 << k`` of ``events``:
+``overflow``: the instruction's own result set OV (an ADD/SUB/IM or COPY add whose signed sum
+is outside -32768..32767, an arithmetic left shift that overflows, a failed DIV, a CP whose
+comparison result A < EW is 1), whatever OV was before (OV is sticky: a count of OV rising
+from 0 to 1 would miss an overflow while OV is still set); ``shift_loss``: a shift that lost
+significant bits (an arithmetic left shift that moved a bit other than the sign out of the
+sign position, ``alu.shift``; each of these is an ``overflow`` too [A: shift-left-ov])."""
+EV_OVERFLOW, EV_SHIFT_LOSS = 1, 2
+N_EVENTS = len(EVENTS)
 
 # isa.py's tables as tuples of ints (what numba indexes at run time and freezes as constants)
 BRANCH_INCREMENTS = tuple(int(b.increments_x1) for b in isa.BRANCHES)
@@ -66,10 +81,18 @@ def write_register(number, r, p, l, t, x1, x2, e, a):
 
 
 def execute(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
-    """Execute ``w`` (see the module docstring). C is set or cleared by each instruction that
-    produces it; OV is sticky: an instruction that can overflow sets it when it does, CP
-    replaces it and ``RD X'C0'`` clears it [A: sticky-ov, recomputed-c]."""
-    store = positions = 0
+    """Execute ``w`` (see the module docstring): ``execute_counted`` without its events."""
+    p, l, t, x1, x2, e, a, ov, c, store, positions, _ = execute_counted(
+        handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c)
+    return p, l, t, x1, x2, e, a, ov, c, store, positions
+
+
+def execute_counted(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
+    """Execute ``w`` (see the module docstring); the registers, store, positions and events.
+    C is set or cleared by each instruction that produces it; OV is sticky: an instruction that
+    can overflow sets it when it does, CP replaces it and ``RD X'C0'`` clears it [A: sticky-ov,
+    recomputed-c]."""
+    store = positions = events = 0
     if handler == isa.OP_LDA:
         a = ew
     elif handler == isa.OP_MUL:                   # E:A := A x EW (alu.multiply)
@@ -88,7 +111,7 @@ def execute(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
             r, sets_indicators, carry, overflow = alu.copy_combine((w >> 10) & 3, r, d,
                                                                    carry_in)
             if sets_indicators:
-                c, ov = carry, ov | overflow
+                c, ov, events = carry, ov | overflow, overflow * EV_OVERFLOW
         p, l, t, x1, x2, e, a = write_register(dst, r, p, l, t, x1, x2, e, a)
     elif handler == isa.OP_S:                     # A or E:A (alu.shift)
         k = (w >> 5) & 7
@@ -96,15 +119,19 @@ def execute(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
         e, a, overflow = alu.shift(e, a, positions, SHIFT_DOUBLE[k] != 0, SHIFT_LEFT[k] != 0,
                                    SHIFT_CIRCULAR[k] != 0)
         ov |= overflow
+        events = overflow * (EV_OVERFLOW | EV_SHIFT_LOSS)
     elif handler == isa.OP_ADD:
         a, c, overflow = alu.add16(a, ew, 0)
         ov |= overflow
+        events = overflow * EV_OVERFLOW
     elif handler == isa.OP_SUB:                   # A + ~EW + 1: C = 1 means no borrow
         a, c, overflow = alu.add16(a, (~ew) & MASK, 1)
         ov |= overflow
+        events = overflow * EV_OVERFLOW
     elif handler == isa.OP_IM:                    # M[EA] := EW + 1, the indicators of an add
         store, c, overflow = alu.add16(ew, 0, 1)
         ov |= overflow
+        events = overflow * EV_OVERFLOW
     elif handler == isa.OP_BC:
         # BIX/BXNO/BXNC first add 1 to X1, changing no indicator; no branch changes OV
         # [A: bno-keeps-ov]
@@ -123,7 +150,9 @@ def execute(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
         a = a & ew
     elif handler == isa.OP_CP:                    # OV replaced (alu.compare)
         c, ov = alu.compare(a, ew)
+        events = ov * EV_OVERFLOW
     else:                                         # DIV: a failed division sets OV, keeps E, A
         e, a, failed = alu.divide(e, a, ew)
         ov |= failed
-    return p, l, t, x1, x2, e, a, ov, c, store, positions
+        events = failed * EV_OVERFLOW
+    return p, l, t, x1, x2, e, a, ov, c, store, positions, events

@@ -105,6 +105,7 @@ class MachineState(Protocol):
     flags: np.ndarray
     counts: np.ndarray
     profile: np.ndarray | None
+    events: np.ndarray | None
     direct_handlers: dict[tuple[int, int], Callable]
     memory_words: int
     translate_after: int
