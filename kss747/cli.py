@@ -1,4 +1,4 @@
-"""The ``kss747`` command: ``fly | platform | timing | compare | sweep | cache``."""
+"""The ``kss747`` command: ``fly | platform | timing | compare | audit | sweep | cache``."""
 from __future__ import annotations
 
 import functools
@@ -449,6 +449,43 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
     _written(*paths.values(), what="plot written to")
     if not all(c.ok for c in results.values()):
         raise SystemExit(1)
+
+
+@main.command("audit")
+@click.option("--scenario", default="takeoff", show_default=True, metavar="NAME|FILE",
+              help="Scenario to fly (a catalog name or a scenario file).")
+@click.option("--seconds", type=Real(FRAME_S, MAX_SECONDS, "s"), default=60.0,
+              show_default=True, help="Flight time in seconds, a whole number of 50 ms frames.")
+@click.option("--json", "as_json", is_flag=True,
+              help="Print one JSON object: every variable's headroom and quantisation error, "
+                   "every address that set OV.")
+@click.option("--listing", "listing_path", type=click.Path(dir_okay=False),
+              help="Write the listings of MAINMN1, MAINMN2, LOOKY, EXEC and MOTOUT annotated "
+                   "per line (OV count and kind, headroom of the word stored) to FILE.")
+@PARAM
+@click.pass_context
+@fails_cleanly
+@shows_aircraft_progress
+def audit_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
+              listing_path: str | None, params: tuple[str, ...]) -> None:
+    """The fixed-point audit of a flight: headroom of every variable, overflow and carry
+    events per address and listing line, quantisation error per variable."""
+    import json
+
+    from kss747 import audit, catalog, harness
+    from kss747.audit import report
+    from kss747.scenarios import check_seconds
+
+    check_seconds(seconds)
+    configured = _configured(ctx, catalog.get(scenario), params)
+    with outputs({"--listing": listing_path}, catalog.scenario_files([scenario])) as files:
+        result = audit.audit(configured, seconds)
+        if listing_path:
+            files.write(listing_path, report.listing(result, harness.build_image()))
+        _report(files)(json.dumps(report.as_json(result, seconds), indent=1) if as_json
+                       else report.text(result))
+        files.commit()
+    _written(listing_path, what="annotated listing written to")
 
 
 @main.command("sweep")

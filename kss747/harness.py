@@ -215,6 +215,8 @@ class Flight:
                specific force and rates, the frames where a limit acted)
     profile    None, or with ``fly(..., profile=True)`` int64[65536, N_COUNTS]: the same
                counters per instruction address, summed over the flight (``Machine.profile``)
+    events     None, or with the profile int64[65536, N_EVENTS]: per instruction address the
+               instructions that set OV and the shifts that lost bits (``Machine.events``)
     """
 
     t: np.ndarray
@@ -237,6 +239,7 @@ class Flight:
     actuator_legs: np.ndarray
     achieved: ach.Achieved
     profile: np.ndarray | None = None
+    events: np.ndarray | None = None
 
     @property
     def frames(self) -> int:
@@ -446,7 +449,7 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
                   scenario=sc.name, meta=dict(history.meta), history=history,
                   interpreter=_engine(machine, fast), memory=machine.mem.copy(),
                   geometry=geometry, actuator_legs=actuator_legs, achieved=achieved,
-                  profile=machine.profile)
+                  profile=machine.profile, events=machine.events)
 
 
 # ------------------------------------------------------------------------------------------------
