@@ -19,7 +19,8 @@ rule (``classify``), on the first and last quarter of the flight (``head``, ``ta
 A flight shorter than ``2 * MIN_FRAMES`` frames is only ``rounding`` or ``bounded``. The listing
 lines a variable's error is attributed to (``attribution``) are its store (an STA of its
 symbol) and the truncating instructions of the chain that computes it (``TRUNCATING``: a MUL
-whose low half is dropped, a right shift, a DIV) between the previous store and that one.
+whose low half is dropped, a right shift, a DIV) between the previous store and that one (the
+store of a pair's low word does not end the chain: the high word shares its MUL).
 """
 from __future__ import annotations
 
@@ -97,14 +98,15 @@ def attribution(lines: Mapping[int, object]) -> dict[str, tuple]:
         line = lines[address]
         if chain and chain[-1].program != line.program:
             chain = []
-        if line.mnemonic == "STA":
-            symbol = line.operand.split(",")[0]
-            if symbol in V.VARIABLES:
-                out.setdefault(symbol, []).extend(
-                    [ln for ln in chain if ln.mnemonic in TRUNCATING] + [line])
-            chain = []
+        symbol = line.operand.split(",")[0] if line.mnemonic == "STA" else ""
+        if symbol in V.VARIABLES:
+            out.setdefault(symbol, []).extend(
+                [ln for ln in chain if ln.mnemonic in TRUNCATING] + [line])
+        if line.mnemonic != "STA" or (symbol in V.VARIABLES
+                                      and V.VARIABLES[symbol].kind == "low"):
+            chain.append(line)               # a low word's chain goes on to its pair's store
         else:
-            chain.append(line)
+            chain = []
     return {s: tuple(dict.fromkeys(found)) for s, found in out.items()}
 
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import Callable
 
 from kss747 import scenario_params
-from kss747 import variables as V
 from kss747.audit import Audit
 from kss747.audit import headroom as hr
 from kss747.audit import lines as ln
@@ -129,8 +128,8 @@ def listing(a: Audit, image) -> str:
     lines = ln.program_lines(image)
     note = _note(a, lines)
     parts = [f"{'OV':>6} {'KIND':8} {'MAX':>6} | fixed-point audit of {a.scenario}, "
-             f"{a.frames} frames: OV count and kind per word, MAX |word| / 32768 of the "
-             f"word an STA stores ({', '.join(V.COMMANDS)} ...)"]
+             f"{a.frames} frames: the times each word set OV and the kind, and for an STA of "
+             "a variable the largest |word| / 32768 it stored"]
     for name, assembly in ln.assemblies(image.sources, image.sections).items():
         first, last = image.sections[name]
         parts.append(f"==== {name}, {first:04X}-{last:04X}")

@@ -1,8 +1,9 @@
 """One run of a sweep flown, and its metrics as one table row.
 
 ``fly_run`` flies a ``Run`` (``kss747.harness.fly`` on an image whose Table 2 constants are
-patched by symbol, ``constants.patched_image``) and returns its row, or the row of its error: a
-failing run never stops the others.
+patched by symbol, ``constants.patched_image``, with the per-address profile for the audit's
+columns, ``kss747.audit.columns``) and returns its row, or the row of its error: a failing run
+never stops the others.
 
 The simulator's cues (``kss747.cues.cue_errors``): RMS and peak |simulator - aircraft| of the
 cab's achieved motion (``cues.flight_cab``: the base driven by MOTOUT's words) and, prefixed
@@ -21,6 +22,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from kss747 import catalog, cue_columns
+from kss747.audit import columns as audit_columns
 from kss747 import platform as pf
 from kss747.aircraft import turbulence
 from kss747.cues import cue_errors
@@ -95,8 +97,9 @@ def fly_run(run: Run) -> dict[str, Any]:
     """Fly one run and return its row; any error is caught and recorded in the row."""
     try:
         image = patched_image(run.constants)
-        flight = fly(scenario_of(run), run.seconds, image=image)
+        flight = fly(scenario_of(run), run.seconds, image=image, profile=True)
         return {"status": "ok", "error": "", **metrics(flight),
+                **audit_columns.values(flight, image),
                 **cue_columns.values(flight, run.cues, image)}
     except Exception as exc:         # a failing run is a row of the table, never the end
         return error_row(exc)

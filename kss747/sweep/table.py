@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from kss747 import checks, cue_columns, outputs
+from kss747.audit import columns as audit_columns
 from kss747.errors import OutputError, SweepError, TableError
 from kss747.sweep.constants import constant
 from kss747.cues import CUES
@@ -29,11 +30,12 @@ METRIC_COLUMNS = (
        "first_violation", "achieved_stroke_used_pct", "frames_limited"]
     + [f"{prefix}{stem}_{kind}_{unit}" for prefix in ("", "cmd_") for stem, _, unit in CUES
        for kind in ("rms", "peak")]
-    + ["cpu_mean_us", "cpu_max_us"])
+    + ["cpu_mean_us", "cpu_max_us"] + list(audit_columns.NAMES))
 """The metric columns of every row (after the run's parameters)."""
-TEXT_COLUMNS = {"scenario", "variant", "model", "status", "error", "first_violation"}
+TEXT_COLUMNS = {"scenario", "variant", "model", "status", "error", "first_violation",
+                *audit_columns.TEXT}
 INT_COLUMNS = {"run", "severity", "seed", "frames", "limit_violations", "frames_over_limit",
-               "frames_limited", "false_cues"}
+               "frames_limited", "false_cues", *audit_columns.INT}
 STATUSES = ("ok", "error", "interrupted")
 """A row's ``status``: flown, failed (``error`` says why), not flown (the sweep was stopped)."""
 NOT_FLOWN = {"status": "interrupted", "error": "not flown: the sweep was interrupted (Ctrl-C)"}
