@@ -29,13 +29,12 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from kss747 import checks, output_timing, scenario_params
+from kss747.audit.lines import annotated
 from kss747.errors import TimingReportError
 from kss747.frame import FRAME_S
 from kss747.harness import Flight, build_image
 from sigma2 import isa
 from sigma2.asm import assemble_file, module_name
-from sigma2.asm.assembly import CSECT
-from sigma2.asm.listing import listing_text
 from sigma2.state import N_COUNTERS, Counter
 from sigma2.timing import TimingModel
 
@@ -514,28 +513,13 @@ def listing_profile(assembly, bases: Mapping[str, int], profile: np.ndarray,
     checked against its word."""
     if assembly.errors:
         raise TimingReportError(f"{assembly.file}: the assembly has errors; no profile")
-    rows = listing_text(assembly).split("\n")
-    out, at = [], 0
-    for stmt in assembly.statements:
-        for word in stmt.words or [None]:
-            row, at = rows[at], at + 1
-            feed, row = ("\f", row[1:]) if row.startswith("\f") else ("", row)
-            if word is None:
-                out.append(f"{feed}{'':21} | {row}")
-                continue
-            if row[5:9] != f"{word.loc:04X}":
-                raise TimingReportError(f"{assembly.file}: listing row {at} does not show "
-                                        f"location {word.loc:04X}: {row!r}")
-            section = assembly.sections[word.section]
-            if section.kind == CSECT and word.section not in bases:
-                raise TimingReportError(f"no load address for section {word.section}")
-            address = (bases.get(word.section, 0) + word.loc) & isa.WORD_MASK
-            counts = profile[address]
-            us = model.microseconds(counts) / frames
-            out.append(f"{feed}{counts[Counter.INSTRUCTIONS]:9d} {us:11.3f} | {row}")
+
+    def note(address: int) -> str:
+        counts = profile[address]
+        return f"{counts[Counter.INSTRUCTIONS]:9d} {model.microseconds(counts) / frames:11.3f}"
     header = (f"{'EXECS':>9} {'US/FRAME':>11} | executions over {frames} frames and modelled us "
               f"per frame; {model.describe()}")
-    return "\n".join([header] + out + rows[at:])
+    return header + "\n" + annotated(assembly, bases, note, 21)
 
 
 def program_listings(sources: Sequence[str], sections: Mapping[str, tuple[int, int]],

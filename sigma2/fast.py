@@ -4,10 +4,12 @@ It produces the same memory, registers, indicators and counters as ``cpu.py`` (t
 tests hold it to that). It decodes with ``predecode.entry`` (each word once, into the decode
 cache: an entry holds the word it was decoded from, so a store into code is seen at the next
 fetch there) and executes with ``semantics.execute``, both compiled inline: its dispatch
-(``_STEP``) is made from ``semantics.HANDLERS``, one case per handler, each ``execute``
+(``_STEPS``) is made from ``semantics.HANDLERS``, one case per handler, each ``execute``
 specialised to its handler; registers, indicators and counters are local variables, written
 back on every return. One compiled loop (``_run``, in ``LOOPS`` without and with the
-per-address profile, which counts ``semantics.EVENTS`` too) serves ``Machine.run`` and ``frames.run_frames`` alike (``tiers.drive``).
+per-address profile, which also counts each address's ``semantics.EVENTS`` by
+``semantics.execute_counted``) serves ``Machine.run`` and ``frames.run_frames`` alike
+(``tiers.drive``).
 Its on-disk cache is stamped with the sources compiled in (``jit.StampedLocator``), so it
 never runs a stale copy of them.
 

@@ -4,8 +4,8 @@ A job is a flight of frames (``frames.run_frames``) or a single open-ended one
 (``Machine.run``). Both compiled engines, the interpreter (``fast.py``) and the translated code
 (``translate.py``), take one ``Job`` and a slice size and return a status; ``tiers.drive`` is
 the one loop around them. The arrays are the machine's own (``mem``, ``regs``, ``flags``,
-``counts``, ``profile``, ``events``) and the flight's (inputs written before each frame, memory recorded
-after it, counts per frame and address range), all C-contiguous; ``control`` holds the
+``counts``, ``profile``, ``events``) and the flight's (inputs written before each frame, memory
+recorded after it, counts per frame and address range), all C-contiguous; ``control`` holds the
 scalars, read by a call on entry and written back on return:
 
 - ``START``: P at each frame's start (-1: P stays, ``Machine.run``); ``UNTIL``: the end address

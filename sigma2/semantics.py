@@ -46,7 +46,7 @@ is outside -32768..32767, an arithmetic left shift that overflows, a failed DIV,
 comparison result A < EW is 1), whatever OV was before (OV is sticky: a count of OV rising
 from 0 to 1 would miss an overflow while OV is still set); ``shift_loss``: a shift that lost
 significant bits (an arithmetic left shift that moved a bit other than the sign out of the
-sign position, ``alu.shift``; each of these is an ``overflow`` too [A: shift-left-ov])."""
+sign position, ``alu.shift``; each of these is an ``overflow`` too, by alu.shift's rule)."""
 EV_OVERFLOW, EV_SHIFT_LOSS = 1, 2
 N_EVENTS = len(EVENTS)
 
@@ -90,8 +90,8 @@ def execute(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
 def execute_counted(handler, w, ea, ew, p, l, t, x1, x2, e, a, ov, c):
     """Execute ``w`` (see the module docstring); the registers, store, positions and events.
     C is set or cleared by each instruction that produces it; OV is sticky: an instruction that
-    can overflow sets it when it does, CP replaces it and ``RD X'C0'`` clears it [A: sticky-ov,
-    recomputed-c]."""
+    can overflow sets it when it does, CP replaces it and ``RD X'C0'`` clears it
+    [A: sticky-ov, recomputed-c]."""
     store = positions = events = 0
     if handler == isa.OP_LDA:
         a = ew

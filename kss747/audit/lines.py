@@ -17,7 +17,7 @@ from typing import Callable, Mapping
 from kss747.errors import Kss747Error
 from sigma2 import isa
 from sigma2.asm import assemble_file
-from sigma2.asm.assembly import module_name
+from sigma2.asm.assembly import CSECT, module_name
 from sigma2.asm.listing import listing_text
 
 
@@ -73,7 +73,7 @@ def program_lines(image) -> dict[int, Line]:
         file = Path(assembly.file).name
         for stmt in assembly.statements:
             for word in stmt.words:
-                if word.section != name and assembly.sections[word.section].kind == "csect":
+                if word.section != name and assembly.sections[word.section].kind == CSECT:
                     continue
                 address = (base + word.loc) & isa.WORD_MASK
                 out[address] = Line(name, file, stmt.number, stmt.seq, stmt.text.rstrip(),
@@ -81,12 +81,13 @@ def program_lines(image) -> dict[int, Line]:
     return out
 
 
-def annotated(assembly, base: int, note: Callable[[int], str], width: int) -> str:
-    """The listing of ``assembly`` (Appendix B layout, ``sigma2.asm.listing``) loaded at
-    ``base``, each row that holds a word preceded by ``note(address)`` (``width`` characters;
-    rows without a word by blanks). A statement prints one row per word (at least one), so
-    rows and words are walked together, each row's location column checked against its
-    word."""
+def annotated(assembly, bases: Mapping[str, int], note: Callable[[int], str],
+              width: int) -> str:
+    """The listing of ``assembly`` (Appendix B layout, ``sigma2.asm.listing``), each CSECT
+    loaded at its address in ``bases``, each row that holds a word preceded by
+    ``note(address)`` (``width`` characters; rows without a word by blanks). A statement prints
+    one row per word (at least one), so rows and words are walked together, each row's location
+    column checked against its word."""
     rows = listing_text(assembly).split("\n")
     out, at = [], 0
     for stmt in assembly.statements:
@@ -99,5 +100,8 @@ def annotated(assembly, base: int, note: Callable[[int], str], width: int) -> st
             if row[5:9] != f"{word.loc:04X}":
                 raise ListingError(f"{assembly.file}: listing row {at} does not show "
                                    f"location {word.loc:04X}: {row!r}")
-            out.append(f"{feed}{note((base + word.loc) & isa.WORD_MASK):>{width}} | {row}")
+            if assembly.sections[word.section].kind == CSECT and word.section not in bases:
+                raise ListingError(f"no load address for section {word.section}")
+            address = (bases.get(word.section, 0) + word.loc) & isa.WORD_MASK
+            out.append(f"{feed}{note(address):>{width}} | {row}")
     return "\n".join(out + rows[at:])

@@ -133,5 +133,5 @@ def listing(a: Audit, image) -> str:
     for name, assembly in ln.assemblies(image.sources, image.sections).items():
         first, last = image.sections[name]
         parts.append(f"==== {name}, {first:04X}-{last:04X}")
-        parts.append(ln.annotated(assembly, first, note, NOTE_WIDTH))
+        parts.append(ln.annotated(assembly, {name: first}, note, NOTE_WIDTH))
     return "\n".join(parts) + "\n"
