@@ -5,6 +5,7 @@ constant's overflow named at its listing line, the headroom and quantisation tab
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -223,3 +224,19 @@ def test_bad_input_is_one_error_line(tmp_path):
 def test_a_flight_without_the_profile_cannot_be_audited():
     with pytest.raises(audit.AuditError, match="profile"):
         audit.of_flight(harness.fly("rest", 0.5))
+
+
+@pytest.mark.parametrize("block, args", [(0, []),
+                                         (1, ["--scenario", "turbulence", "--param",
+                                              "severity=6"])])
+def test_readme_excerpts_are_what_the_command_prints(block, args):
+    """README 'The fixed-point audit': every line of the takeoff's and the severe-turbulence
+    flight's excerpt is a line of ``kss747 audit`` (60 s)."""
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    section = readme.split("\n## The fixed-point audit (`kss747 audit`)")[1].split("\n## ")[0]
+    excerpt = section.split("```\n")[1 + 2 * block].split("```")[0]
+    result = kss747(*args)
+    assert result.exit_code == 0, result.output
+    printed = set(result.output.splitlines())
+    shown = [line for line in excerpt.splitlines() if line.strip() != "..."]
+    assert len(shown) >= 4 and [line for line in shown if line not in printed] == []
