@@ -13,8 +13,8 @@ the reference interpreter does) and returns an ``Audit``:
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Mapping
 
 from kss747 import compare, harness, scenario_params
 from kss747.audit import headroom as hr

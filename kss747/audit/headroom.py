@@ -10,8 +10,8 @@ their own full scale, +1 being 7FFF by design: they are listed but never the ``w
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
 
 import numpy as np
 

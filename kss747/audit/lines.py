@@ -10,9 +10,9 @@ holds a word.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Mapping
 
 from kss747.errors import Kss747Error
 from sigma2 import isa

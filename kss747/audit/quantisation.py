@@ -24,8 +24,8 @@ store of a pair's low word does not end the chain: the high word shares its MUL)
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
 
 import numpy as np
 

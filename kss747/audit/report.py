@@ -2,7 +2,7 @@
 (``listing``): what ``kss747 audit`` prints and writes."""
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from kss747 import scenario_params
 from kss747.audit import Audit
@@ -36,8 +36,8 @@ def _more(shown: int, total: int) -> list[str]:
 
 def _headroom_lines(a: Audit) -> list[str]:
     rows = [h for h in a.headroom.values() if h.kind in hr.SCALED]
-    out = [f"headroom: largest |word| / 32768 (a pair: its high word; its low word's row the "
-           f"32-bit pair), frames at >= {hr.NEAR:.0%} of full scale",
+    out = [(f"headroom: largest |word| / 32768 (a pair: its high word; its low word's row the "
+           f"32-bit pair), frames at >= {hr.NEAR:.0%} of full scale"),
            f"  {'symbol':9} {'role':6} {'max':>8} {'near':>6} {'at s':>8} {'value':>12} unit"]
     for h in rows[:TOP]:
         out.append(f"  {h.symbol:9} {h.role:6} {h.max_fraction:8.2%} {h.frames_near:6d} "
@@ -48,9 +48,9 @@ def _headroom_lines(a: Audit) -> list[str]:
 
 def _overflow_lines(a: Audit) -> list[str]:
     t = a.totals
-    out = [f"overflow: {t['addresses']} address(es) set OV: {t['value']} value overflow(s) at "
+    out = [(f"overflow: {t['addresses']} address(es) set OV: {t['value']} value overflow(s) at "
            f"{t['value_addresses']} address(es), {t['low-word']} low-word carries, "
-           f"{t['compare']} CP comparisons (rule: docs/fixed-point-audit.md)"]
+           f"{t['compare']} CP comparisons (rule: docs/fixed-point-audit.md)")]
     if not a.overflow:
         return out + ["  none: no instruction set OV"]
     out.append(f"  {'addr':4} {'program':8} {'line':>5} {'count':>7} {'kind':8} {'shifts':>6}  "
@@ -69,8 +69,8 @@ def _quantisation_lines(a: Audit) -> list[str]:
     kinds = {k: sum(1 for q in rows if q.kind == k) for k in qn.KINDS}
     out = ["quantisation: emulator - as-programmed float model (kss747.reference); kinds: "
            + ", ".join(f"{k} {n}" for k, n in kinds.items()),
-           f"  {'symbol':9} {'max LSB':>8} {'rms LSB':>8} {'max SI':>11} {'unit':7} "
-           f"{'kind':11} lines"]
+           (f"  {'symbol':9} {'max LSB':>8} {'rms LSB':>8} {'max SI':>11} {'unit':7} "
+           f"{'kind':11} lines")]
     for q in rows[:TOP]:
         where = ", ".join(f"{line.program} {line.line}" for line in q.lines) or "-"
         out.append(f"  {q.symbol:9} {q.max_lsb:8.2f} {q.rms_lsb:8.2f} {q.max_si:11.4g} "
@@ -91,8 +91,8 @@ def headline(a: Audit) -> str:
 
 def text(a: Audit) -> str:
     """The three tables, headed by the scenario and the headline."""
-    head = [f"kss747 audit: scenario {a.scenario}, {a.frames} frames x 50 ms = "
-            f"{a.frames * FRAME_S:g} s (profiled on the {a.interpreter} interpreter)"]
+    head = [(f"kss747 audit: scenario {a.scenario}, {a.frames} frames x 50 ms = "
+            f"{a.frames * FRAME_S:g} s (profiled on the {a.interpreter} interpreter)")]
     if a.params:
         head.append(f"parameters      : {scenario_params.assigned(a.params)}")
     worst = hr.worst(a.headroom)
@@ -127,9 +127,9 @@ def listing(a: Audit, image) -> str:
     of a variable that word's largest share of full scale over the flight."""
     lines = ln.program_lines(image)
     note = _note(a, lines)
-    parts = [f"{'OV':>6} {'KIND':8} {'MAX':>6} | fixed-point audit of {a.scenario}, "
+    parts = [(f"{'OV':>6} {'KIND':8} {'MAX':>6} | fixed-point audit of {a.scenario}, "
              f"{a.frames} frames: the times each word set OV and the kind, and for an STA of "
-             "a variable the largest |word| / 32768 it stored"]
+             "a variable the largest |word| / 32768 it stored")]
     for name, assembly in ln.assemblies(image.sources, image.sections).items():
         first, last = image.sections[name]
         parts.append(f"==== {name}, {first:04X}-{last:04X}")
