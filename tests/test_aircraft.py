@@ -349,8 +349,8 @@ def test_an_unwritable_cache_is_a_clear_error(tmp_path, monkeypatch):
 
 
 def test_readme_ranges_table_is_what_the_flights_give(flights):
-    """README "The aircraft": the ranges table (3 significant digits)."""
-    text = (__import__("pathlib").Path(__file__).parents[1] / "README.md").read_text()
+    """docs/scenarios.md "The aircraft": the ranges table (3 significant digits)."""
+    text = (__import__("pathlib").Path(__file__).parents[1] / "docs" / "scenarios.md").read_text()
     rows = text.split("| input | word | limit |", 1)[1].split("\n\n", 1)[0].splitlines()[2:]
     order = ["takeoff", "roll", "turn", "touchdown", "turbulence"]
     seen = set()

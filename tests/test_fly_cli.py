@@ -126,14 +126,15 @@ def test_reference_interpreter_prints_the_same_commands():
 
 
 def test_readme_shows_what_fly_prints_and_the_variable_table():
-    """The README's excerpt is the real output (every line up to the timing model) and its
-    variables table is ``variables.describe_table()``."""
+    """The README's excerpt is the real output (every line up to the timing model) and the
+    variables table of docs/variables.md is ``variables.describe_table()``."""
     from pathlib import Path
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text(encoding="utf-8")
     printed = kss747("--scenario", "aileron-step").output
     for line in printed.splitlines():
         assert line in readme, line
-    assert V.describe_table() in readme
+    assert V.describe_table() in (root / "docs" / "variables.md").read_text(encoding="utf-8")
     assert (Path(__file__).resolve().parents[1] / "docs" / "fly-aileron-step.png").is_file()
 
 

@@ -347,8 +347,8 @@ def test_link_map_path_is_checked_before_linking(tmp_path, objects, where, messa
 
 
 def readme_documented_link():
-    """The commands and the two output blocks of README "The documented link"."""
-    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    """The commands and the two output blocks of docs/sources.md "The documented link"."""
+    readme = (Path(__file__).resolve().parent.parent / "docs" / "sources.md").read_text()
     section = readme.split("### The documented link", 1)[1].split("\n### ", 1)[0]
     commands = re.sub(r"\\\n\s*", "", section)
     commands = [line.strip().split() for line in commands.splitlines()

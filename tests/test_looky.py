@@ -111,8 +111,9 @@ def test_tables_are_what_the_generator_writes():
 
 
 def test_the_readme_shows_the_routine_as_assembled():
-    """README "LOOKY, the sine and cosine routines": its code block is LOOKY.asm's SINE."""
-    readme = (ROOT / "README.md").read_text()
+    """docs/sources.md "LOOKY, the sine and cosine routines": its code block is LOOKY.asm's
+    SINE."""
+    readme = (ROOT / "docs" / "sources.md").read_text()
     section = readme.split("### LOOKY, the sine and cosine routines", 1)[1]
     block = re.search(r"```text\n(.*?)```", section, re.S).group(1)
     source = (ROOT / "asm" / "reconstructed" / "LOOKY.asm").read_text()

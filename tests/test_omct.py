@@ -163,10 +163,10 @@ def test_omct_refuses_bad_options(args, status, message):
 
 
 def test_readme_excerpt_is_the_commands_output(tmp_path):
-    """README "Cue quality": the excerpt of ``kss747 omct --test 2`` is what the command prints,
+    """docs/cues.md#omct: the excerpt of ``kss747 omct --test 2`` is what the command prints,
     and ``--plot DIR`` writes the figure."""
     from pathlib import Path
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    readme = (Path(__file__).resolve().parents[1] / "docs" / "cues.md").read_text(encoding="utf-8")
     start = readme.index("test 2: roll: aircraft p (rad/s)")
     excerpt = readme[start:readme.index("```", start)].rstrip("\n")
     out = CliRunner().invoke(main, ["omct", "--test", "2", "--plot", str(tmp_path)])

@@ -164,9 +164,10 @@ def test_table1_as_printed():
 
 
 def test_readme_shows_the_limits_the_command_prints():
-    """The README's table of fitted limits beside Table 1 is the one ``kss747 platform`` prints."""
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    section = readme.split("\n## The motion base")[1].split("\n## ")[0]
+    """The table of fitted limits beside Table 1 (docs/motion-base.md) is the one
+    ``kss747 platform`` prints."""
+    page = (Path(__file__).resolve().parents[1] / "docs" / "motion-base.md").read_text()
+    section = page.split("\n## ")[0]
     shown = [line for line in section.splitlines() if line.startswith("  ") and "|" in line]
     printed = [line for line in pf.format_description(pf.describe(G)).splitlines() if "|" in line]
     assert len(printed) == 7 and shown == printed

@@ -425,10 +425,9 @@ def test_flight_counts_are_the_frames_own():
 
 
 def test_readme_excerpt_is_what_the_command_prints():
-    """README 'Timing against Tables 3 and 4': every line of the excerpt is a line of
+    """docs/timing.md (Timing against Tables 3 and 4): every line of the excerpt is a line of
     ``kss747 timing`` (default scenario and duration)."""
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    section = readme.split("\n## Timing against Tables 3 and 4")[1].split("\n## ")[0]
+    section = (Path(__file__).resolve().parents[1] / "docs" / "timing.md").read_text()
     excerpt = section.split("```\n")[1].split("```")[0]
     result = CliRunner().invoke(main, ["timing"])
     assert result.exit_code == 0, result.output

@@ -150,9 +150,9 @@ def test_listing_is_numbered_and_paged_like_appendix_b():
 
 
 def test_readme_tally_is_current(checked):
-    """README 'The 1975 sources' quotes the tally; it must be the one this test measures."""
+    """docs/sources.md#transcriptions quotes the tally; it must be the one this test measures."""
     tallies, _, _, _ = checked
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs" / "sources.md").read_text()
     for label, fld in (("object words", "word"), ("locations", "loc"), ("flags A/R/E", "flag"),
                        ("symbol-table entries", "symbol"), ("EQU / END values", "value")):
         t = tallies[fld]
