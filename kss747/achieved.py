@@ -1,6 +1,6 @@
-"""What the pilot gets (issue 22 point 3): the base's achieved legs (``kss747.base``) driven by
-MOTOUT's actuator words, their pose by forward kinematics, and from it the cab's specific force
-and angular rates.
+"""What the pilot gets (docs/motion-base.md#achieved): the base's achieved legs (``kss747.base``)
+driven by MOTOUT's actuator words, their pose by forward kinematics, and from it the cab's specific
+force and angular rates.
 
 At each frame end k: the pose by Newton-Raphson on the achieved lengths (each frame from the one
 before, as ``kss747.platform.forward``), and the platform's twist (v, omega in O_e) from the leg

@@ -1,5 +1,5 @@
-"""The motion base as hardware (issue 22 point 3): six second-order actuators driven by MOTOUT's
-actuator words, their limits, and the pose they reach (forward kinematics).
+"""The motion base as hardware (docs/motion-base.md#achieved): six second-order actuators driven by
+MOTOUT's actuator words, their limits, and the pose they reach (forward kinematics).
 
 Section 12: "the hardware had dominant second-order phase lag characteristics" (Ref. 5), and
 the lead terms x_c = x_m + B x_m' + A x_m'' (12.1) were designed to cancel it: the base the

@@ -1,4 +1,4 @@
-"""Cue-quality columns of a sweep table (the spec's ``[cues]`` table, README "Sweeps").
+"""Cue-quality columns of a sweep table (the spec's ``[cues]`` table, docs/sweeps.md).
 
 ``perceived = true`` (or a vestibular set's name, ``kss747.perception.sets()``) adds, per
 perceived channel p q r fx fy fz, the RMS of simulator - aircraft (``perc_<axis>_rms``), the

@@ -3,9 +3,9 @@
 Every cue measure (``kss747.omct``, ``kss747.perception``, the cue errors ``cue_errors`` of the
 sweep and of ``compare``) reads the two sides through this module. The simulator side of a
 flight (``flight_cab``, the one rule) is the cab's achieved motion (``achieved``: the output
-program and base model of issue 22, ``Flight.achieved``); the commanded cab motion (``cab``) is
-kept beside it (the ``cmd_`` cue errors, the OMCT's "emulated") and is what the reference models
-have (the as-written and as-programmed models have no base).
+program and base model, ``Flight.achieved``: docs/motion-base.md#achieved); the commanded cab motion
+(``cab``) is kept beside it (the ``cmd_`` cue errors, the OMCT's "emulated") and is what the
+reference models have (the as-written and as-programmed models have no base).
 
 ``Cues`` holds, per 50 ms frame, the specific force (m/s^2, body or cab axes, x forward, y
 right, z down; (0, 0, -g) at rest), the body angular rates p, q, r (rad/s) and the Euler
@@ -120,7 +120,7 @@ def achieved(flight) -> Cues:
 
 def flight_cab(flight) -> Cues:
     """The cab's cues of a ``harness.Flight``: the one place that chooses the simulator side,
-    the achieved motion (issue 22; ``cab(flight.si)`` is the commanded one)."""
+    the achieved motion (docs/motion-base.md#achieved; ``cab(flight.si)`` is the commanded one)."""
     return achieved(flight)
 
 
@@ -155,7 +155,7 @@ def cue_errors(flight) -> dict[str, float | None]:
     """RMS and peak |simulator - aircraft| of each cue of ``CUES`` over a flight: of the cab's
     achieved motion (``flight_cab``) and, prefixed ``cmd_``, of the commanded one (``cab``),
     against the aircraft's channel; None for a cue whose channel the flight's history does not
-    hold (a scenario file need not: README "The scenarios")."""
+    hold (a scenario file need not: docs/scenarios.md#files)."""
     aircraft = flight.history.aircraft
     out: dict[str, float | None] = {}
     for prefix, c in (("", flight_cab(flight)), ("cmd_", cab(flight.si))):

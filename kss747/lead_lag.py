@@ -1,4 +1,5 @@
-"""Section 12 checked (issue 22 point 4): does the achieved motion follow the uncompensated one?
+"""Section 12 checked (docs/motion-base.md#section-12): does the achieved motion follow the
+uncompensated one?
 
 The lead terms x_c = x_m + B x_m' + A x_m'' (12.1) were meant to cancel the base's lag
 1 / (1 + B s + A s^2) (``kss747.base``), so that the motion the base makes is x_m, the motion

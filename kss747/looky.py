@@ -7,7 +7,7 @@ word 0000..FFFF in turn, with T = the argument, B = its complement and OV = 0 be
 and stores A, OV, T and B after it; the machine is profiled (``Machine.enable_profile``) so that
 the instructions each call runs can be read per address. ``results(image)``: the A words of
 both routines. Argument and result are B0 fractions: angle / pi (8000 = -pi), sin or cos with
-+1 as 7FFF (KSS-SYSTEM.md, "The sine / cosine routines").
++1 as 7FFF (docs/kss-system.md#looky).
 """
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """How close MOTOUT's actuator words come to the float64 Stewart transform of the same commands
-(issue 22 point 2): the bound derived from the word formats and the arithmetic, and the
-measurement.
+(docs/sources.md#motout-accuracy): the bound derived from the word formats and the arithmetic, and
+the measurement.
 
 The reference of a frame is ``motout.reference`` of ``kss747.platform.leg_lengths`` of the
 block's words in SI: the exact transform, held to the transform's range, then the same limits.

@@ -1,4 +1,4 @@
-"""The output program in the timing report (issue 22 point 6): MOTOUT as a program of its own,
+"""The output program in the timing report (docs/timing.md): MOTOUT as a program of its own,
 with the LOOKY calls it makes, beside the motion programs MAINMN1 + MAINMN2 with theirs.
 
 The counters are kept per address range, so LOOKY's time is one number for the callers of

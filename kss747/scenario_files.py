@@ -1,5 +1,6 @@
 """Scenario files: a user's CSV or NPZ of SI columns, one row (element) per 50 ms frame, read
-within bounded memory and checked whole before any run (README "The scenarios", "Files").
+within bounded memory and checked whole before any run (docs/scenarios.md#files,
+docs/reliability.md#inputs).
 
 A CSV is decoded (UTF-8) and parsed a row at a time into one float64 table, its rows' text never
 kept, at most ``MAX_FILE_FRAMES`` rows; an NPZ file goes through the one bounded NPZ reader

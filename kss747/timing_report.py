@@ -1,10 +1,10 @@
-"""Modelled CPU time of a flight beside the seed's Tables 3 and 4 (issue 12).
+"""Modelled CPU time of a flight beside the seed's Tables 3 and 4 (docs/timing.md).
 
 Inputs, all from one flight (nothing here runs the machine): the per-frame counters per program
 (``counts[frame, range, counter]``, counters in ``sigma2`` order: instructions, memory cycles,
 MULs, DIVs, shift positions), the per-address profile of the same run (``profile[address,
 counter]``, summed over the frames) with the memory it ran, the path of each frame, and a
-``sigma2.timing.TimingModel`` (ISA.md 8: an assumption, named in every report).
+``sigma2.timing.TimingModel`` (docs/isa.md#timing: an assumption, named in every report).
 
 - ``load_tables``: the report's Tables 3 and 4 as printed (``kss747/data/timing_tables.json``);
 - ``band_statistics``: the Table 3 layout, band k = the frames whose index is k mod 16;
@@ -55,7 +55,7 @@ QUANTISATION_NOTE = (
     "figures are multiples of 0.5 ms too, so the average was quantised as well. Default: floor "
     "per frame, and floor of the mean of the quantised frames.")
 SENSITIVITY_PARAMETERS = tuple(f.name for f in fields(TimingModel))
-"""The TimingModel parameters (ISA.md 8): cycle_us, mul_extra_us, div_extra_us,
+"""The TimingModel parameters (docs/isa.md#timing): cycle_us, mul_extra_us, div_extra_us,
 shift_us_per_count."""
 
 
@@ -161,7 +161,7 @@ def frame_paths(freeze, hold, return_to_ground, on_ground) -> np.ndarray:
 # ---------------------------------------------------------------- instruction classes
 @dataclass(frozen=True)
 class ClassRow:
-    """One instruction class (ISA.md 2): executions, memory cycles and time per frame."""
+    """One instruction class (docs/isa.md#classes): executions, memory cycles and time per frame."""
 
     mnemonic: str
     executions: float

@@ -18,7 +18,8 @@ reference models reproduce them). Addresses are never typed here: they come from
 image's symbol table (``address``).
 
 Where the program's arithmetic gives a word another scale than Appendix A states, the entry
-records what the program does and says so in ``note`` (the half-scale roll cue, KSS-SYSTEM.md).
+records what the program does and says so in ``note`` (the half-scale roll cue,
+docs/kss-system.md#half-scale-roll).
 """
 from __future__ import annotations
 
@@ -439,7 +440,7 @@ def program_limits(memory, symbols: Mapping[str, int]) -> dict[str, tuple[float,
 
 
 def describe_table() -> str:
-    """The variable table as Markdown (README)."""
+    """The variable table as Markdown (docs/variables.md)."""
     rows = ["| symbol | role | unit | scale S | kind | description |",
             "|---|---|---|---|---|---|"]
     for v in _TABLE:

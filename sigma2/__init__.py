@@ -1,4 +1,4 @@
-"""sigma2: a bit-exact SDS Sigma 2 (ISA.md version 1), its 1975 assembler and tools."""
+"""sigma2: a bit-exact SDS Sigma 2 (docs/isa.md), its 1975 assembler and tools."""
 from sigma2.errors import MachineFault, SourceError, SourceErrors, Sigma2Error
 from sigma2.machine import Machine, StopReason
 

@@ -1,4 +1,5 @@
-"""The arithmetic of the instructions, written once: plain functions over ints (ISA.md 3-4).
+"""The arithmetic of the instructions, written once: plain functions over ints
+(docs/isa.md#effective-address).
 
 ``semantics.execute`` (what each instruction does) computes with these, and so every engine
 does: ``cpu.py`` calls them as they are, ``fast.py`` compiles them inline into its loop (numba)
@@ -12,7 +13,7 @@ from __future__ import annotations
 from sigma2 import isa
 
 
-# ------------------------------------------------------------------ addressing (ISA.md 3)
+# ------------------------------------------------------- addressing (docs/isa.md#effective-address)
 def direct_base(word: int, p: int, x2: int) -> int:
     """The address field of a memory-reference word at ``p`` before indirection: P-relative
     (R = 1), page zero (R = 0, S = 0) or X2-based (S = 1); mod 2^16."""

@@ -42,7 +42,7 @@ def fails_cleanly(command):
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 def main() -> None:
-    """SDS Sigma 2 emulator, assembler and tools (ISA.md version 1)."""
+    """SDS Sigma 2 emulator, assembler and tools (docs/isa.md)."""
     one_line_warnings()          # a refused cache: one line on stderr
 
 

@@ -239,8 +239,9 @@ class _Blocks:
         b.position_at_end(stay)
 
     def _address(self, q: int, d: Fields) -> ir.Value:
-        """The operand address (ISA.md 3) or branch target: the static field where it is
-        static, else ``alu.direct_base``, the pointer read if I = 1, ``alu.post_index``."""
+        """The operand address (docs/isa.md#effective-address) or branch target: the static field
+        where it is static, else ``alu.direct_base``, the pointer read if I = 1,
+        ``alu.post_index``."""
         f, k = self.f, self.kernels
         if d.amode == AM_STATIC:
             return _c(d.field)

@@ -1,15 +1,16 @@
-"""The readable reference interpreter: ``step()`` executes one instruction (ISA.md 3-7).
+"""The readable reference interpreter: ``step()`` executes one instruction
+(docs/isa.md#effective-address).
 
 It decodes with ``isa.decode``, checks and finds the operand with one small function per kind
 (``PREPARE``), and executes with ``semantics.execute``, the one statement of what each
-instruction does, which the compiled engines compile in. The [A] rules of ISA.md are tagged
-``[A: <key>]`` at their one place here, in ``semantics.py`` or in ``alu.py`` (see
+instruction does, which the compiled engines compile in. The [A] rules of docs/isa.md#evidence are
+tagged ``[A: <key>]`` at their one place here, in ``semantics.py`` or in ``alu.py`` (see
 ``isa.ASSUMPTIONS``). ``fast.py`` and the translator decode on their own (``predecode.py``) and
 must agree with this module bit for bit; the differential tests hold them to that.
 
-Fault discipline (ISA.md 7): all checks that can fault (fetch, undefined word, indirect pointer
-and operand address outside memory, direct-control code with no handler) happen before any state
-changes, so a ``MachineFault`` leaves the machine exactly as it was.
+Fault discipline (docs/isa.md#fault-atomic): all checks that can fault (fetch, undefined word,
+indirect pointer and operand address outside memory, direct-control code with no handler) happen
+before any state changes, so a ``MachineFault`` leaves the machine exactly as it was.
 """
 from __future__ import annotations
 
@@ -33,7 +34,7 @@ def fault(p: int, word: int, reason: str) -> MachineFault:
     return MachineFault(p, word, disassemble(word), reason)
 
 
-# ------------------------------------------------------------------ addressing (ISA.md 3)
+# ------------------------------------------------------- addressing (docs/isa.md#effective-address)
 def effective_address(m: MachineState, p: int, dec: isa.Decoded) -> int:
     """EA of a memory-reference word at ``p``: base (P-relative, page zero or X2), one level of
     indirection [A: single-indirection], then post-indexing by X1; all mod 2^16."""
@@ -107,8 +108,8 @@ def execute(m: MachineState, handler: int, word: int, ea: int) -> int:
 
 
 def step(m: MachineState) -> StepCost:
-    """Execute the instruction at P (ISA.md 5: P ← P_instr + 1 before the instruction acts);
-    return what it added to the counters (``Counter`` order)."""
+    """Execute the instruction at P (docs/isa.md#p-advance: P ← P_instr + 1 before the instruction
+    acts); return what it added to the counters (``Counter`` order)."""
     p = m.p
     if p >= m.memory_words:
         raise MachineFault(p, None, "", f"instruction fetch outside memory "

@@ -1,4 +1,5 @@
-"""Word → source text in the 1975 assembler's syntax (ISA.md 9), from ``isa.py``'s names.
+"""Word → source text in the 1975 assembler's syntax (docs/isa.md#assembler), from ``isa.py``'s
+names.
 
 Operand forms (Xerox Extended Symbol ``a,x,b``):
 

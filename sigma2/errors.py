@@ -68,8 +68,8 @@ class MachineFault(Sigma2Error):
     """The machine met an instruction it cannot execute; its state is as before that instruction.
 
     ``p`` is the address of the instruction (P_instr), ``word`` the instruction word and ``text``
-    its disassembly (ISA.md 7); ``word`` is None when P itself is outside memory. ``frame`` is
-    the index of the frame it happened in (``frames.run_frames``), or None.
+    its disassembly (docs/isa.md#fault-report); ``word`` is None when P itself is outside memory.
+    ``frame`` is the index of the frame it happened in (``frames.run_frames``), or None.
     """
 
     def __init__(self, p: int, word: int | None, text: str, reason: str,

@@ -161,7 +161,7 @@ def _compiled_loop(profiling: bool):
                                          n_cyc, n_mul, n_div, n_shift)
                             n_cyc = n_mul = n_div = n_shift = 0
                             slot, first = here, executed
-                    # ---- operand address (ISA.md 3)
+                    # ---- operand address (docs/isa.md#effective-address)
                     ea = (entry >> predecode.FIELD_SHIFT) & MASK
                     amode = (entry >> predecode.AMODE_SHIFT) & 3
                     if amode == AM_STATIC:
@@ -182,7 +182,7 @@ def _compiled_loop(profiling: bool):
                         if ea >= n and handler != isa.OP_B:
                             status = STATUS_ESCAPE
                             break
-                    # ---- execute (ISA.md 5: P := P_instr + 1 first)
+                    # ---- execute (docs/isa.md#p-advance: P := P_instr + 1 first)
                     here_p, shifted = p, n_shift
                     ew = np.int64(mem[np.uint64(ea if ea < n else 0)])  # (for READS handlers)
                     p, l, t, x1, x2, e, a, ov, c, n_mul, n_div, n_shift, store, stores = _STEP(

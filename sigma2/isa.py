@@ -1,4 +1,4 @@
-"""The SDS Sigma 2 instruction set as data (``ISA.md`` version 1).
+"""The SDS Sigma 2 instruction set as data (``docs/isa.md`` version 1).
 
 This module is the single source of truth for encodings, mnemonics, indicator rules and timing.
 The instruction semantics (``semantics.py``), the reference interpreter (``cpu.py``), the
@@ -6,7 +6,7 @@ compiled engines (``predecode.py``, ``fast.py``, the translator), the disassembl
 model and the assembler all read these tables; none of them hard-codes an opcode.
 
 Bit numbering follows the Sigma convention: bit 0 is the most significant bit of a 16-bit word.
-Evidence tags as in ISA.md: [M] manual, [D] MAME disassembler, [L] the 1975 listing,
+Evidence tags as in docs/isa.md#evidence: [M] manual, [D] MAME disassembler, [L] the 1975 listing,
 [A] an assumption of ours (each is listed in ``ASSUMPTIONS`` and tagged ``[A: <key>]`` at its
 one place in ``alu.py``, ``semantics.py``, ``cpu.py``, ``isa.py``, ``timing.py`` or
 ``asm/dec.py``).
@@ -20,10 +20,11 @@ from sigma2.intrule import integer, show
 
 WORD_MASK = 0xFFFF
 MEMORY_WORDS = WORD_MASK + 1
-"""Words of a full memory: every address is 16 bits (ISA.md 2); a smaller memory is allowed."""
+"""Words of a full memory: every address is 16 bits (docs/isa.md#memory); a smaller memory is
+allowed."""
 SIGN_BIT = 0x8000
 
-# ---------------------------------------------------------------- registers (ISA.md 1) [M]
+# ------------------------------------------------------------ registers (docs/isa.md#registers) [M]
 REGISTER_NAMES = ("Z", "P", "L", "T", "X", "B", "E", "A")
 """Register block order; the 1975 assembler writes X1 as ``X`` and X2 as ``B`` [M][D]."""
 Z, P, L, T, X1, X2, E, A = range(8)
@@ -42,7 +43,7 @@ def register_number(name: str) -> int:
         return int(name)
     raise ValueError(f"no register {name!r}")
 
-# ---------------------------------------------------------------- classes (ISA.md 2) [M][D][L]
+# ---------------------------------------------------------- classes (docs/isa.md#classes) [M][D][L]
 KIND_DIRECT = "direct"    # RD / WD
 KIND_SHIFT = "shift"      # op 2
 KIND_MEMORY = "memory"    # memory-reference class with an operand read or write
@@ -52,8 +53,8 @@ KIND_COPY = "copy"        # op 7 register to register
 
 
 class OpClass(NamedTuple):
-    """One of the 16 instruction classes (bits 0-3) and its cost in memory cycles (ISA.md 8);
-    MUL and DIV add ``MUL_EXTRA_US`` / ``DIV_EXTRA_US`` on top."""
+    """One of the 16 instruction classes (bits 0-3) and its cost in memory cycles
+    (docs/isa.md#cycles); MUL and DIV add ``MUL_EXTRA_US`` / ``DIV_EXTRA_US`` on top."""
 
     op: int
     mnemonic: str
@@ -68,7 +69,8 @@ CYCLE_US = 0.9
 """Memory cycle time T in microseconds (an assumption: the figure usually quoted for the
 Sigma 2)."""
 INDIRECT_CYCLES = 1
-"""One extra memory cycle for an indirect reference (ISA.md 8; assumption timing)."""
+"""One extra memory cycle for an indirect reference (docs/isa.md#indirect-cycle;
+assumption timing)."""
 
 CLASSES = (
     OpClass(0x0, "WD", KIND_DIRECT, 2),
@@ -92,7 +94,7 @@ OP_WD, OP_RD, OP_S, OP_MUL, OP_B, OP_DIV, OP_BC, OP_COPY = range(8)
 OP_LDA, OP_AND, OP_ADD, OP_SUB, OP_LDX, OP_CP, OP_STA, OP_IM = range(8, 16)
 CLASS_BY_MNEMONIC = {c.mnemonic: c for c in CLASSES}
 
-# ---------------------------------------------------------------- address modes (ISA.md 3)
+# ---------------------------------------------------- address modes (docs/isa.md#effective-address)
 # Bits 4-7 of a memory-reference word: R (self-relative), I (indirect), X (post-index by X1),
 # S (X2 base when R = 0; the sign of the 9-bit displacement when R = 1).
 MODE_R = 0x0800
@@ -177,7 +179,7 @@ class CopyFields(NamedTuple):
 
 
 def copy_fields(word: int) -> CopyFields:
-    """Split a COPY word into its fields (ISA.md 4.2)."""
+    """Split a COPY word into its fields (docs/isa.md#copy-formula)."""
     return CopyFields((word >> 10) & 3, (word >> 9) & 1, (word >> 8) & 1, (word >> 7) & 1,
                       (word >> 4) & 7, (word >> 3) & 1, word & 7)
 
@@ -226,7 +228,7 @@ SMP_BASE = 0x1080
 """``SMP r,n`` = 1080 | n << 3 | r, 1081..10BF: the multiple-precision mode prefix, register r
 in bits 13-15, count n in bits 10-12 [D] (1080 itself, r = Z and n = 0, is not SMP). Named,
 disassembled and assembled, not modelled in version 1: executing one is a machine fault."""
-SMP_NOT_MODELLED = "SMP (multiple-precision mode) is not modelled in ISA.md version 1"
+SMP_NOT_MODELLED = "SMP (multiple-precision mode) is not modelled (docs/isa.md#smp)"
 
 
 def is_smp(word: int) -> bool:
@@ -246,9 +248,9 @@ def smp_word(register: int, count: int) -> int:
         raise ArgumentError(f"no SMP word for register {register}, count {count}")
     return SMP_BASE | (count << 3) | register
 
-# ---------------------------------------------------------------- assumptions, listed (ISA.md)
+# ------------------------------------------------------- assumptions, listed (docs/isa.md#evidence)
 ASSUMPTIONS = {
-    "single-indirection": "I = 1 takes exactly one level of indirection (ISA.md 3).",
+    "single-indirection": "I = 1 takes exactly one level of indirection (3).",
     "sticky-ov": "OV is set by overflow and cleared only by RD X'C0' (and replaced by CP) (4).",
     "recomputed-c": "C is set or cleared by each instruction that produces it (4).",
     "cp-indicators": "CP: C = (A = EW), OV = (A < EW signed), OV replaced (4).",
@@ -262,7 +264,7 @@ ASSUMPTIONS = {
     "shift-count-index": "Indexed shift count is (n + X1*x + X2*b) mod 32 (4.3).",
     "shift-left-ov": "Arithmetic left shift sets OV if a bit through the sign differs (4.3).",
     "shift-op2-illegal": "Op 2 with bit 4 or 5 set is an illegal instruction (4.3).",
-    "timing": "The cycle model of ISA.md 8.",
+    "timing": "The cycle model (8).",
     "dec-ties": "DEC rounds an exact tie away from zero (9); no listing constant is a tie.",
 }
 
@@ -273,7 +275,7 @@ ADDRESSED_KINDS = (KIND_MEMORY, KIND_JUMP, KIND_DIRECT)
 
 # ---------------------------------------------------------------- decode
 class Decoded(NamedTuple):
-    """The fields of one word (ISA.md 2-4); unused fields are 0."""
+    """The fields of one word (docs/isa.md#classes); unused fields are 0."""
 
     word: int
     op: int
@@ -285,7 +287,7 @@ class Decoded(NamedTuple):
     s: int
     d: int              # bits 8-15
     disp: int           # sext9 of bits 7-15 (P-relative displacement) for R = 1 and op 6
-    defined: bool       # False for words ISA.md does not define (faults when executed)
+    defined: bool       # False for words docs/isa.md#classes does not define (faults when executed)
 
 
 def decode(word: int) -> Decoded:

@@ -1,4 +1,4 @@
-"""Sigma 2 machine state: memory, the register block, indicators and counters (ISA.md 1).
+"""Sigma 2 machine state: memory, the register block, indicators and counters (docs/isa.md#state).
 
 All state lives in numpy arrays so that the reference interpreter (``cpu.py``) and the compiled
 one (``fast.py``) work on the very same storage:
@@ -115,7 +115,7 @@ class Machine:
 
     @property
     def cycles(self) -> int:
-        """Memory cycles executed so far (ISA.md 8)."""
+        """Memory cycles executed so far (docs/isa.md#cycles)."""
         return int(self.counts[Counter.CYCLES])
 
     @property

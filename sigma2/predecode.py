@@ -1,4 +1,4 @@
-"""The decoded-word format of the compiled engines: one int64 entry per word (ISA.md 2-3).
+"""The decoded-word format of the compiled engines: one int64 entry per word (docs/isa.md#classes).
 
 The compiled interpreter (``fast.py``) keeps an entry per address in its decode cache
 (``decode_cache``), and the block translator (``blocks.py``, ``codegen.py``) reads the same
@@ -12,7 +12,7 @@ what it costs. An entry is a pure function of (address, word, memory size), writ
   next fetch there decode afresh;
 - bits 17-32 the static field (``AM_STATIC``: the operand address of a page-zero or P-relative
   word without I and X, or a branch target; ``AM_BASED``: the X2 displacement);
-- bits 33-37 the handler, 38-39 the address mode, 40-43 the memory cycles (ISA.md 8).
+- bits 33-37 the handler, 38-39 the address mode, 40-43 the memory cycles (docs/isa.md#cycles).
 
 ``cpu.py``, the reference, decodes with ``isa.decode`` instead, so that the differential tests
 hold this format to it.

@@ -1,4 +1,4 @@
-"""What each instruction does to the registers: ``execute``, written once (ISA.md 4-6).
+"""What each instruction does to the registers: ``execute``, written once (docs/isa.md#semantics).
 
 Every engine executes an instruction with this one function: ``cpu.py`` calls it as it is,
 ``fast.py`` compiles it inline into its loop (numba), and the block translator links it into
@@ -13,7 +13,8 @@ instructions; the arithmetic is ``alu.py``'s.
   compiled engines decode); ``w`` the instruction word;
 - ``ea``: the operand address (the memory-reference classes and B) or the branch target
   (BC, P_instr + sext9); ``ew``: the operand word M[EA] for the classes in ``READS``, else 0;
-- the registers P L T X1 X2 E A and the indicators OV C, with P = P_instr + 1 (ISA.md 5);
+- the registers P L T X1 X2 E A and the indicators OV C, with P = P_instr + 1
+(docs/isa.md#p-advance);
 
 and returns ``(p, l, t, x1, x2, e, a, ov, c, store, positions)``: the registers after the
 instruction, the word to store at EA (for the classes in ``STORES``) and the shift positions

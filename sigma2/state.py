@@ -1,8 +1,9 @@
 """The layout of the machine state every interpreter shares (a leaf: imports nothing of sigma2).
 
 - ``Counter``: the indices of a counts vector (int64[N_COUNTERS]): instructions, memory cycles,
-  MULs, DIVs, shift positions - the inputs of the timing model (ISA.md 8); ``Counts`` reads one;
-- ``Flag``: the indices of the indicator vector (int64[N_FLAGS]): OV, C (ISA.md 1);
+  MULs, DIVs, shift positions - the inputs of the timing model (docs/isa.md#cycles); ``Counts``
+  reads one;
+- ``Flag``: the indices of the indicator vector (int64[N_FLAGS]): OV, C (docs/isa.md#indicators);
 - ``StopReason``: why a run returned; ``MAX_BUDGET``: the largest instruction budget;
 - ``Snapshot``: a frozen copy of memory, registers, indicators and counters;
 - ``MachineState``: what the interpreters need of a machine (``machine.Machine`` has it).
@@ -24,7 +25,7 @@ class Counter(enum.IntEnum):
     """Index of each counter in ``Machine.counts`` (and in each row of a profile)."""
 
     INSTRUCTIONS = 0
-    CYCLES = 1        # memory cycles (ISA.md 8)
+    CYCLES = 1        # memory cycles (docs/isa.md#cycles)
     MUL = 2
     DIV = 3
     SHIFT = 4         # shift positions

@@ -1,4 +1,4 @@
-"""The cycle model of ISA.md section 8 (version 1) [A: timing].
+"""The cycle model of docs/isa.md#timing (version 1) [A: timing].
 
 Execution counts, per instruction, its memory cycles (fetch + operand reads/writes + 1 per
 indirect reference, from ``isa.CLASSES``), and separately the MULs, DIVs and shift positions.
@@ -49,7 +49,7 @@ class TimingModel:
 
     def describe(self) -> str:
         """One line naming the model, for every report that uses it."""
-        return (f"ISA.md v1 timing model [A]: T = {self.cycle_us} us per memory cycle, "
+        return (f"Sigma 2 timing model v1 [A]: T = {self.cycle_us} us per memory cycle, "
                 f"MUL +{self.mul_extra_us} us, DIV +{self.div_extra_us} us, "
                 f"shift +{self.shift_us_per_count} us per position")
 

@@ -1,4 +1,4 @@
-"""What the pilot gets, downstream (issue 22 point 5): ``kss747 fly`` reports the achieved stroke
+"""What the pilot gets, downstream (docs/fly.md#outputs): ``kss747 fly`` reports the achieved stroke
 (never over 100 %) beside the commanded one and the frames where limiting acted; ``--out`` and
 ``--csv`` carry the achieved motion; the cue metrics come from the achieved cab motion."""
 import re

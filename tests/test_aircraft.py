@@ -1,9 +1,9 @@
 """The aircraft: JSBSim's B747 flown by the scripted pilot, sampled to the program's inputs.
 
-Rules checked: the scenario briefs of issue 10 (lift-off, Fig. 1 roll, 30 deg turn, touchdown),
-the sampling rule of ``kss747.aircraft.sampling``, Appendix A / section 4 of the report (eq. 3.1
-wind-to-body transformation, eq. 4.1-4.4 force and acceleration terms), the input ranges of
-KSS-SYSTEM.md, and the cache contract of ``kss747.aircraft.cache``.
+Rules checked: the scenario briefs of docs/scenarios.md#flown (lift-off, Fig. 1 roll, 30 deg turn,
+touchdown), the sampling rule of ``kss747.aircraft.sampling``, Appendix A / section 4 of the report
+(eq. 3.1 wind-to-body transformation, eq. 4.1-4.4 force and acceleration terms), the input ranges of
+docs/kss-system.md#input-ranges, and the cache contract of ``kss747.aircraft.cache``.
 """
 from __future__ import annotations
 
@@ -73,7 +73,7 @@ def test_flown_scenarios_fill_the_interface(flights):
         assert raw.steps == (h.frames - 1) * STEPS_PER_FRAME
 
 
-# -- the scenarios (issue 10 "Done when") ------------------------------------------------------
+# -- the scenarios (docs/scenarios.md#flown) ------------------------------------------------------
 def test_takeoff_lifts_off_with_one_ground_change(flights):
     raw, h = flights["takeoff"]
     a, og = h.aircraft, h.discretes["on_ground"]
@@ -244,8 +244,8 @@ def test_alpha_and_beta_are_gated_at_standstill(flights):
 
 @pytest.mark.parametrize("name", list(SECONDS))
 def test_inputs_stay_inside_the_words_and_the_rescale_limits(flights, name):
-    """KSS-SYSTEM.md: word ranges (Appendix A scales) and the wind-to-body rescale limits
-    |F_x/W| < 1.02 g, |F_y/W| < 0.815 g, |F_z/W| < 4.08 g (Part 1 lines 41-47)."""
+    """docs/kss-system.md#input-ranges: word ranges (Appendix A scales) and the wind-to-body rescale
+    limits |F_x/W| < 1.02 g, |F_y/W| < 0.815 g, |F_z/W| < 4.08 g (Part 1 lines 41-47)."""
     raw, h = flights[name]
     limits = {"MFXWB": 1.02, "MFYWB": 0.815, "MFZWB": 4.08, "UWD": 10, "VWD": 8, "WWD": 40,
               "UBD": 10, "VBDM": 8, "WBD": 40, "VPR": 1, "VHR": 1, "VRR": 2, "VPRD": 2,

@@ -1,11 +1,12 @@
-"""The public Python API refuses bad arguments with one error family (issue 14 point 8).
+"""The public Python API refuses bad arguments with one error family
+(docs/reliability.md#api-arguments).
 
-Rule (README "The machine", ``sigma2.checks``): a word is an int 0..65535, an address an int
-inside memory, a count an int in its range; a bool, a float or a str is never an int; anything
-else raises ``ArgumentTypeError`` (a ``TypeError``) or ``ArgumentError`` (a ``ValueError``), both
-``Sigma2Error``s, before the machine state changes. The hypothesis tests feed arbitrary Python
-values to every public entry point and demand a result or a ``Sigma2Error``, never another
-exception, never a hang.
+Rule (docs/machine.md#arguments-and-errors-the-python-api, ``sigma2.checks``): a word is an int
+0..65535, an address an int inside memory, a count an int in its range; a bool, a float or a str is
+never an int; anything else raises ``ArgumentTypeError`` (a ``TypeError``) or ``ArgumentError`` (a
+``ValueError``), both ``Sigma2Error``s, before the machine state changes. The hypothesis tests feed
+arbitrary Python values to every public entry point and demand a result or a ``Sigma2Error``, never
+another exception, never a hang.
 """
 import math
 import pathlib
@@ -26,7 +27,7 @@ from sigma2.files import read_input
 from sigma2.state import N_COUNTERS, Counts, Snapshot, StopReason
 from sigma2.timing import DEFAULT_TIMING, TimingModel, range_microseconds
 
-LOOP = isa.memory_word(isa.OP_B, 0, relative=True)        # B $ (ISA.md 3: P-relative)
+LOOP = isa.memory_word(isa.OP_B, 0, relative=True)        # B $ (docs/isa.md#p-relative: P-relative)
 MEMORY = 64
 
 
@@ -36,7 +37,7 @@ def looping_machine() -> Machine:
     return m
 
 
-# ------------------------------------------------------------------ the reproducers of issue 14.8
+# ---------------------------------------------- the reproducers (docs/reliability.md#api-arguments)
 def test_memory_words_must_be_an_int():
     with pytest.raises(ArgumentTypeError, match=r"memory_words must be an int, not 2\.5"):
         Machine(2.5)
@@ -240,7 +241,7 @@ def test_link_inputs():
         load_xrefs("x.asm")
 
 
-# ------------------------------------------------------------------ more edges (issue 14.8)
+# --------------------------------------------------- more edges (docs/reliability.md#api-arguments)
 @pytest.mark.parametrize("call, error, message", [
     (lambda: isa.memory_word(1.5, 0), ArgumentTypeError, r"op must be an int, not 1\.5"),
     (lambda: isa.memory_word(99, 0), ArgumentError, "op must be 0..15, not 99"),  # was 62000
@@ -259,8 +260,9 @@ def test_link_inputs():
     (lambda: isa.smp_word(9, 9), ArgumentError, "SMP register must be 0..7"),
 ])
 def test_the_encoders_check_their_fields(call, error, message):
-    """The isa encoders raised KeyError / TypeError or returned a word of another field (ISA.md
-    4: each field has its width); now one argument error each, also a ValueError/TypeError."""
+    """The isa encoders raised KeyError / TypeError or returned a word of another field
+    (docs/isa.md#classes: each field has its width); now one argument error each, also a
+    ValueError/TypeError."""
     with pytest.raises(error, match=message):
         call()
 
@@ -459,7 +461,8 @@ def test_p_and_registers_store_exactly_or_refuse(value):
 def test_memory_word_mode_switches_are_bools():
     """Found by test_machine_api_raises_only_documented_errors: ``memory_word(0, [],
     relative=np.array([]))`` raised numpy's ValueError (the truth of an empty array); the mode
-    switches (ISA.md 4: R, I, X, S bits) are bools, anything else an ArgumentTypeError."""
+    switches (docs/isa.md#effective-address: R, I, X, S bits) are bools, anything else an
+    ArgumentTypeError."""
     for switch in ("relative", "indirect", "indexed", "based"):
         with pytest.raises(ArgumentTypeError, match=f"{switch} must be True or False"):
             isa.memory_word(0, 0, **{switch: np.array([], dtype=np.uint16)})

@@ -61,7 +61,7 @@ def test_three_parts_found(parts):
 
 def test_numbering_is_contiguous_except_the_lost_page(parts):
     """Parts 2 and 3 are numbered 1..N without a gap; Part 1 lacks exactly one block of lines
-    (the page KSS-SYSTEM.md says is missing: 565-601)."""
+    (the missing page, docs/kss-system.md#missing-page: 565-601)."""
     for num, part in parts.items():
         numbers = [r.line for r in part.records if r.in_sequence]
         assert numbers == sorted(set(numbers)), f"part {num}: numbers repeat or go back"

@@ -1,6 +1,6 @@
-"""The card rule (ISA.md 9, README "Lines"): columns 1-72 are the statement, 73-80 the sequence
-field; ASCII digits only; operand text past column 72 is ignored but never silently (issue 14,
-points 4 and 11)."""
+"""The card rule (docs/isa.md#cards, docs/assembler.md#lines): columns 1-72 are the statement, 73-80
+the sequence field; ASCII digits only; operand text past column 72 is ignored but never silently
+(docs/isa.md#cards)."""
 import pytest
 from click.testing import CliRunner
 
@@ -18,7 +18,8 @@ def card(statement: str, sequence: str) -> str:
 
 @pytest.mark.parametrize("sequence", ["²", "٣٤", "¹²³", "1²", "００１２"])
 def test_non_ascii_digits_in_the_sequence_field_are_no_number(sequence):
-    """Issue 14 point 4: '²'.isdigit() is true, int('²') raises; only 0-9 make a number."""
+    """ASCII digits in the sequence field (docs/isa.md#cards): '²'.isdigit() is true, int('²')
+    raises; only 0-9 make a number."""
     a = assemble_lines([card(OK[0], sequence), OK[1]], "ok.asm")
     assert a.errors == [] and a.warnings == []
     assert a.statements[0].seq is None and a.statements[0].words[0].word == 0x8001
@@ -49,7 +50,8 @@ DATA_SPILL = "         DATA " + "11," * 19 + "1"           # the operand ends in
 
 
 def test_operand_running_past_column_72_is_a_located_warning():
-    """Issue 14 point 11: DATA 11,...,11,12 one column over assembled 0001 with no word."""
+    """Text past column 72 (docs/isa.md#cards): DATA 11,...,11,12 one column over assembled 0001
+    with no word."""
     assert len(DATA_SPILL) == 72
     a = assemble_lines([DATA_SPILL + "2", "         END"], "spill.asm")
     assert a.errors == [] and a.statements[0].words[-1].word == 0x0001   # the card rule stays
@@ -86,7 +88,7 @@ def test_sequence_numbers_and_comments_get_no_warning(lines):
 
 @pytest.mark.parametrize("source", ["asm/MAINMN1.asm", "asm/MAINMN2.asm", "asm/MOTXREF.asm"])
 def test_the_1975_listings_assemble_without_errors_or_warnings(source):
-    """Their columns 73-80 hold the report's line numbers (README "The 1975 sources")."""
+    """Their columns 73-80 hold the report's line numbers (docs/sources.md)."""
     a = assemble_file(source)
     assert a.errors == [] and a.warnings == []
     assert sum(s.seq is not None for s in a.statements) > 80
@@ -111,7 +113,8 @@ def test_non_ascii_letters_do_not_fold_into_a_mnemonic(mnemonic):
 
 
 def test_a_statement_after_end_is_warned_once():
-    """README: lines after END are ignored; a statement there was dropped without a word."""
+    """docs/assembler.md#dialect-assumptions: lines after END are ignored; a statement there was
+    dropped without a word."""
     a = assemble_lines([OK[0], OK[1], "* A COMMENT", "", "         DATA 5", "X        DATA 6"],
                        "ok.asm")
     assert a.errors == [] and len(a.words) == 1

@@ -1,4 +1,4 @@
-"""DEC constants (ISA.md 9): the examples, every DEC line of Appendix B, and the errors."""
+"""DEC constants (docs/isa.md#dec): the examples, every DEC line of Appendix B, and the errors."""
 import re
 from pathlib import Path
 
@@ -16,7 +16,7 @@ OCR_OPERAND_FIXES = {"-25E-281": "-25E-2B1"}
 
 
 @pytest.mark.parametrize("text, word", [
-    ("1E-1B1", 0x199A), ("-03E-2B3", 0xE148), ("233332E-6B2", 0x7777),   # ISA.md 9 examples
+    ("1E-1B1", 0x199A), ("-03E-2B3", 0xE148), ("233332E-6B2", 0x7777),   # docs/isa.md#dec examples
     ("8E-1", 0x6666), ("-125E-3B1", 0xE000), (".5", 0x4000), ("-1", 0x8000), ("0", 0),
     ("25E-2B-1", 0x1000), ("1B-1", 0x4000), ("1.5E-1", 0x1333), ("5E-1", 0x4000),
 ])

@@ -1,4 +1,5 @@
-"""Directives, symbols, expressions and their located errors (issue 3, ISA.md 9)."""
+"""Directives, symbols, expressions and their located errors (docs/assembler.md#directives,
+docs/isa.md#assembler)."""
 import pytest
 
 from sigma2.asm import assemble_lines, check

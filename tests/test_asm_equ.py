@@ -1,5 +1,6 @@
-"""EQU with forward references (README "Directives": forward chains allowed; issue 14 point 9):
-settled in topological order, each EQU once; a cycle is a located error naming the chain."""
+"""EQU with forward references (docs/assembler.md#directives: forward chains allowed;
+docs/assembler.md#equ): settled in topological order, each EQU once; a cycle is a located error
+naming the chain."""
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -53,8 +54,9 @@ def test_a_long_cycle_message_is_shortened():
 
 
 def test_dollar_in_a_deferred_equ_is_the_location_of_its_own_line():
-    """$ is the location counter of the EQU's line (ISA.md 9), even when the EQU is settled
-    after pass 1 because of its forward reference (it used to take the end of the section)."""
+    """$ is the location counter of the EQU's line (docs/isa.md#location-counter), even when the EQU
+    is settled after pass 1 because of its forward reference (it used to take the end of the
+    section)."""
     a, found = errors(" DATA 1", "E EQU $+F", " DATA 2,3", "F EQU 2", " DATA E")
     assert found == [] and a.symbol_table()["E"] == (3, "R")
 

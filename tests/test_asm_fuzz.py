@@ -36,7 +36,7 @@ PIECES = st.sampled_from(list("ABXZ019$*+-,'() \t&E.#²٣") + [
     "\n", "LDA ", " DATA ", "X'", " EQU ", " ORG ", " RES ", " DEC ", " BIX ", "*#XREF ", " RCPY ",
     " END ", " BASE ", "9" * 40, " " * 30, " " * 60])
 """Also non-ASCII digits ('²'.isdigit() is true) and runs of blanks and digits that carry text
-into columns 73-80 and beyond (issue 14 points 4 and 11)."""
+into columns 73-80 and beyond (docs/isa.md#cards)."""
 SOURCE = st.lists(PIECES, max_size=60).map("".join)
 
 

@@ -1,4 +1,4 @@
-"""Address-mode selection and operand forms (ISA.md 3 and 9), one test per rule."""
+"""Address-mode selection and operand forms (docs/isa.md#mode-choice), one test per rule."""
 import pytest
 
 from sigma2.asm import assemble_lines
@@ -84,7 +84,7 @@ def test_adrl_words_are_looked_up_by_value_not_scanned():
     """Defect: each out-of-reach reference compared its target with every ADRL word of the
     module (8,000 ADRLs + 1,000 LDAs took 1.9 s); the words are indexed by value, so a
     reference reads only its own value's words (a mapping that refuses a scan suffices), and
-    the nearest one that reaches is still chosen (ISA.md 9, rule 4)."""
+    the nearest one that reaches is still chosen (docs/isa.md#mode-adrl)."""
     from sigma2.asm.encode import Context, encode_memory
     from sigma2.asm.expressions import Value
     from sigma2.asm.lexer import Field

@@ -1,6 +1,7 @@
-"""``sigma2 asm`` never writes over a file it reads, nor two outputs into one file (issue 14
-point 1; README "Outputs": "an input file given as output is refused"). Files are compared
-resolved (same device and inode, or the same real path), not as strings."""
+"""``sigma2 asm`` never writes over a file it reads, nor two outputs into one file
+(docs/reliability.md#outputs; docs/assembler.md#outputs: "an input file given as output is
+refused"). Files are compared resolved (same device and inode, or the same real path), not as
+strings."""
 import os
 import shutil
 from pathlib import Path
@@ -89,8 +90,9 @@ def test_the_same_path_for_two_outputs_is_refused(tmp_path, first, second, spell
 
 @pytest.mark.parametrize("second", ["-", "/dev/stdout"])
 def test_listing_and_words_cannot_both_go_to_stdout(tmp_path, second):
-    """Issue 19 point 5: `--listing - --words -` interleaved two outputs on stdout; it is a
-    usage error, as two `-` outputs are for kss747 (also when one is /dev/stdout)."""
+    """Standard output as an output (docs/reliability.md#outputs): `--listing - --words -`
+    interleaved two outputs on stdout; it is a usage error, as two `-` outputs are for kss747 (also
+    when one is /dev/stdout)."""
     src = tmp_path / "ok.asm"
     src.write_text(OK)
     result = CliRunner().invoke(main, ["asm", str(src), "--listing", "-", "--words", second])

@@ -1,5 +1,6 @@
 """Round trip: every one of the 65,536 words, disassembled and re-assembled at the same
-address, gives the same word (issue 3). One assembly of one source holding all of them."""
+address, gives the same word (docs/assembler.md#round-trip). One assembly of one source holding all
+of them."""
 from sigma2.asm import assemble_lines
 from sigma2.disasm import disassemble
 
@@ -23,7 +24,7 @@ def test_every_word_round_trips_through_disasm_and_asm():
 
 
 def test_smp_assembles_to_the_word_it_disassembles_from():
-    """``SMP r,n`` (ISA.md 6, issue 15) for every 1081..10BF, registers by name and by number;
+    """``SMP r,n`` (docs/isa.md#smp) for every 1081..10BF, registers by name and by number;
     SMP Z,0 (= RD X'80') and counts outside 0..7 are located errors."""
     lines = ["SM CSECT"] + [" " + disassemble(word) for word in range(0x1081, 0x10C0)]
     lines += [" SMP 7,3", " SMP X2,1", " END"]

@@ -1,5 +1,5 @@
-"""The motion base as hardware (issue 22 point 3): six second-order actuators read off the
-program's lead constants, driven by MOTOUT's words through a zero-order hold, their limits, the
+"""The motion base as hardware (docs/motion-base.md#achieved): six second-order actuators read off
+the program's lead constants, driven by MOTOUT's words through a zero-order hold, their limits, the
 achieved pose by forward kinematics and the cab's specific force and rates."""
 import math
 
@@ -114,7 +114,7 @@ COMMANDS_OUTSIDE = ("touchdown", "liftoff", "return-to-ground")
 
 @pytest.mark.parametrize("name", catalog.names())
 def test_no_achieved_leg_leaves_its_stroke(name):
-    """Issue 22, done when: in every named scenario, flown or kinematic, every achieved leg
+    """docs/motion-base.md#achieved: in every named scenario, flown or kinematic, every achieved leg
     stays within the stroke without touching an end stop, also where the float transform of
     the commands leaves it (touchdown above the stroke, liftoff and return-to-ground below)."""
     f = harness.fly(name, 60.0)

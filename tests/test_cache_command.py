@@ -1,7 +1,8 @@
-"""A cache a user can live with (issue 21 point 6): ``kss747 cache`` shows where both caches
-are, their entries and size, ``--clear`` empties them (only this program's regular entry
-files); each keeps at most its limit, the least recently used entries evicted first, the last
-use recorded on a hit without rewriting the entry; flight entries are compressed.
+"""A cache a user can live with (docs/reliability.md#caches-where-how-big-clearing-kss747-cache):
+``kss747 cache`` shows where both caches are, their entries and size, ``--clear`` empties them (only
+this program's regular entry files); each keeps at most its limit, the least recently used entries
+evicted first, the last use recorded on a hit without rewriting the entry; flight entries are
+compressed.
 
 Every test points the caches at its own temporary directory.
 """

@@ -1,4 +1,4 @@
-"""The caches are trusted and bounded (issue 19 points 3 and 1.6): ``sigma2.files``' cache rule
+"""The caches are trusted and bounded (docs/reliability.md#caches): ``sigma2.files``' cache rule
 and both caches that use it, the translation cache (``sigma2.translate``: object code the
 process runs) and the flight cache (``kss747.aircraft.cache``: flown histories).
 
@@ -316,11 +316,11 @@ def test_the_flight_cache_is_made_private(flight_cache):
 @pytest.mark.parametrize("kind", KINDS)
 def test_a_planted_flight_entry_is_refused_flown_again_and_replaced(flight_cache, tmp_path,
                                                                     kind):
-    """Issue 19 point 1.6: a flight-cache entry replaced by a link to asm/FLTXREF.asm was
-    overwritten through the link (here a copy of it stands in: the package's own file is never
-    put at risk); a FIFO hung ``fly``. Each planted entry is refused with one warning, the
-    flight flown again and the entry replaced by a private regular file; the victim is left as
-    it was."""
+    """Never written through a link (docs/reliability.md#caches): a flight-cache entry replaced by a
+    link to asm/FLTXREF.asm was overwritten through the link (here a copy of it stands in: the
+    package's own file is never put at risk); a FIFO hung ``fly``. Each planted entry is refused
+    with one warning, the flight flown again and the entry replaced by a private regular file; the
+    victim is left as it was."""
     h1 = fly("roll", 1.0)
     entry = cache.path_for(h1.meta["cache_key"])
     victim = tmp_path / "FLTXREF.asm"

@@ -1,7 +1,7 @@
-"""Issue 19 point 5: one number rule for every numeric option of both CLIs (``sigma2.options``
-over ``sigma2.text``): ASCII decimal notation (hexadecimal for addresses), blanks around it
-allowed, in range, else a usage error (exit status 2) - `--seconds 1_0` and Arabic-Indic digits
-were taken by fly, timing and compare, `--workers 1_0` by sweep.
+"""The number rule (docs/reliability.md#numbers): one number rule for every numeric option of both
+CLIs (``sigma2.options`` over ``sigma2.text``): ASCII decimal notation (hexadecimal for addresses),
+blanks around it allowed, in range, else a usage error (exit status 2) - `--seconds 1_0` and
+Arabic-Indic digits were taken by fly, timing and compare, `--workers 1_0` by sweep.
 
 The fuzz tests hold every numeric option against a strict ASCII parser written here on its own
 terms (``reference``): what the option accepts is what that parser gives, what it refuses is a

@@ -1,6 +1,6 @@
 """sigma2 option values (--place, --start, --until, --max, --memory-words) and register names:
-ASCII digits only, bounded, a usage error (exit status 2, no traceback) otherwise (issue 14
-point 4)."""
+ASCII digits only, bounded, a usage error (exit status 2, no traceback) otherwise
+(docs/reliability.md#numbers)."""
 import pytest
 from click.testing import CliRunner
 from hypothesis import given, settings

@@ -1,10 +1,10 @@
 """Every handler as the block translator emits it (``codegen.py`` with the kernel library of
 ``kernels.py`` linked in and LLVM's folding of each word's fields), and ``semantics.execute``
-over ``alu.py`` as the interpreter compiles it, against ``oracle``: ISA.md 3-6 restated here
-with numpy, vectorised over the cases and by other algorithms than ``alu.py``'s (overflow by
-the operands' and the result's signs, SUB as a signed difference, the left-shift overflow in
-closed form, the divide by ``fmod``). Exhaustively over one 16-bit operand with the others
-sampled, every shift count, every COPY code, every branch predicate over every indicator and
+over ``alu.py`` as the interpreter compiles it, against ``oracle``: docs/isa.md (sections 3-6)
+restated here with numpy, vectorised over the cases and by other algorithms than ``alu.py``'s
+(overflow by the operands' and the result's signs, SUB as a signed difference, the left-shift
+overflow in closed form, the divide by ``fmod``). Exhaustively over one 16-bit operand with the
+others sampled, every shift count, every COPY code, every branch predicate over every indicator and
 register sign case, every address mode.
 
 Each instruction word is translated as a block of its own (``translate.Translation``) and run
@@ -18,8 +18,8 @@ So a broken rule fails here three ways: a kernel of ``alu.py`` or a case of
 ``semantics.execute`` (both engines against the oracle), the translator's own part (the wiring
 of each call: operand loads, registers in and out, the store, the count of indexed shift
 positions, the branch's continuation, the address modes) and the kernel library (one wrapper
-per handler, linked and inlined). ``test_isa_rules.py`` holds the rules to ISA.md's examples
-on every engine; ``test_translate.py`` holds whole programs to both interpreters.
+per handler, linked and inlined). ``test_isa_rules.py`` holds the rules to the examples of
+docs/isa.md on every engine; ``test_translate.py`` holds whole programs to both interpreters.
 """
 from __future__ import annotations
 
@@ -104,7 +104,7 @@ def python_expect(case) -> list[int]:
     return [*r[:9], r[9] if h in semantics.STORES else c[PLANTED]]
 
 
-# ------------------------------------------------------------------ the oracle (ISA.md 3-6)
+# ------------------------------------------------------- the oracle (docs/isa.md, sections 3-6)
 M16 = 0xFFFF
 
 
@@ -123,8 +123,8 @@ def out_of_range(v):
 
 
 def operand_address(w: int, q: int, x1, x2, pointer):
-    """ISA.md 3: R = 1: P_instr + sext9(bits 7-15), else D (+ X2 if S); I: M[base] (the
-    word ``pointer`` planted there); X: + X1; all mod 2^16."""
+    """docs/isa.md#effective-address: R = 1: P_instr + sext9(bits 7-15), else D (+ X2 if S); I:
+    M[base] (the word ``pointer`` planted there); X: + X1; all mod 2^16."""
     if w & bit(4):
         base = np.full_like(x1, (q + (w & 0x1FF) - (0x200 if w & bit(7) else 0)) & M16)
     else:
@@ -134,12 +134,12 @@ def operand_address(w: int, q: int, x1, x2, pointer):
 
 
 def branch_target(w: int, q: int) -> int:
-    """ISA.md 4.1: P_instr + sext9(bits 7-15)."""
+    """docs/isa.md#branches: P_instr + sext9(bits 7-15)."""
     return (q + (w & 0x1FF) - (0x200 if w & bit(7) else 0)) & M16
 
 
 def _shift(w: int, e, a, x1, x2):
-    """ISA.md 4.3 (E, A, OV set, positions); the left-shift overflow in closed form: the
+    """docs/isa.md#shifts (E, A, OV set, positions); the left-shift overflow in closed form: the
     count + 1 bits that pass through the sign position (the original's top ones, then the
     zeros shifted in) are not all the sign."""
     name = isa.SHIFTS[(w >> 5) & 7].mnemonic
@@ -169,7 +169,7 @@ def _shift(w: int, e, a, x1, x2):
 
 
 def _copy(w: int, regs: dict, c):
-    """ISA.md 4.2: (destination, r, C, OV set or None)."""
+    """docs/isa.md#copy: (destination, r, C, OV set or None)."""
     f, plus_c, plus_one, clear = (w >> 10) & 3, w & bit(6), w & bit(7), w & bit(8)
     dst, src = (w >> 4) & 7, w & 7
     order = ("z", "p", "l", "t", "x1", "x2", "e", "a")
@@ -187,7 +187,7 @@ def _copy(w: int, regs: dict, c):
 
 
 def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
-    """What ISA.md says each case gives, in ``_run``'s result columns: the word M[EA] is the
+    """What docs/isa.md says each case gives, in ``_run``'s result columns: the word M[EA] is the
     planted one (the EA column: where the case planted it, ``operand_address``'s)."""
     out = np.zeros((len(cases), RESULT), dtype=np.int64)
     for w in np.unique(cases[:, WORD]):
@@ -421,9 +421,9 @@ MODES = {"page zero": {}, "P-relative +": {"relative": True}, "P-relative -": {"
 
 @pytest.mark.parametrize("op", [isa.OP_LDA, isa.OP_STA, isa.OP_IM, isa.OP_B])
 def test_every_address_mode(op, tmp_path, monkeypatch):
-    """Each address mode (ISA.md 3: page zero, P-relative both ways, X2-based, one level of
-    indirection, post-indexing by X1, and their combinations: ``operand_address``), over
-    random X1 (0100..0EFF), X2 and pointers
+    """Each address mode (docs/isa.md#effective-address: page zero, P-relative both ways, X2-based,
+    one level of indirection, post-indexing by X1, and their combinations: ``operand_address``),
+    over random X1 (0100..0EFF), X2 and pointers
     (8000..EFFF: no operand wraps into page zero or the code); B goes there."""
     rng = np.random.default_rng(op)
     words, fields = [], []

@@ -1,7 +1,7 @@
-"""Issue 19 point 1: a failing or interrupted run leaves earlier outputs as they were. All
-outputs of one command are rendered first (temporary files beside their targets; standard output
-and special files written before any rename) and put in place together at the end, with SIGINT
-held during the renames (``sigma2.outputs.OutputSet``, README "Files")."""
+"""The commit (docs/reliability.md#outputs): a failing or interrupted run leaves earlier outputs as
+they were. All outputs of one command are rendered first (temporary files beside their targets;
+standard output and special files written before any rename) and put in place together at the end,
+with SIGINT held during the renames (``sigma2.outputs.OutputSet``, docs/reliability.md#outputs)."""
 from __future__ import annotations
 
 import os

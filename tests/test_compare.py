@@ -29,8 +29,9 @@ def result(request):
 
 
 def test_every_variable_within_its_bound(result):
-    """Issue 11.4, per scenario and variable: |emulator - as-programmed| <= the bound derived
-    from the quantisation nodes (MUL high halves, M/S words, SARS, DIV, LOOKY) and the gains."""
+    """Derived bounds (docs/regression.md#bounds), per scenario and variable: |emulator -
+    as-programmed| <= the bound derived from the quantisation nodes (MUL high halves, M/S words,
+    SARS, DIV, LOOKY) and the gains."""
     bad = {n: (r.max_lsb, r.bound_lsb) for n, r in result.rows.items() if not r.within}
     assert not bad, bad
     assert set(ref.OUTPUTS) <= set(result.rows)
@@ -39,8 +40,9 @@ def test_every_variable_within_its_bound(result):
 
 
 def test_high_pass_dc_gain_is_one_over_kr2(k):
-    """KSS-SYSTEM.md: a constant bias in the roll high-pass (a floored MUL at Part 1 line 220)
-    reaches MROLLM with the DC gain 1 / KR2 ~ 72 - computed from the coefficients."""
+    """Floored-MUL bias (docs/kss-system.md#fixed-vs-float): a constant bias in the roll high-pass
+    (a floored MUL at Part 1 line 220) reaches MROLLM with the DC gain 1 / KR2 ~ 72 - computed from
+    the coefficients."""
     g = compare.gains(k)
     gain = g.at(10**9)[1][g.rows.index("MROLLM"), g.cols.index("MROLLDD.2")]
     assert abs(gain) == pytest.approx(1 / (k["KR2"] / 2), rel=1e-3)
@@ -77,16 +79,18 @@ def test_a_wrong_constant_is_caught(k):
 
 
 def test_json_object():
-    """Issue 11.3: exactly {"ok", "scenarios": {NAME: {"outputs", "states", ...}}} with the seven
-    keys per variable; issue 23 adds each scenario's "perceived_motion" block (of the achieved
-    cab motion, issue 22), issue 22 its "cue_errors": of the achieved cab motion and, prefixed
-    cmd_, of the commanded one (cues.cue_errors); issue 21.4 the scenarios' "params"."""
+    """``compare --json`` (docs/regression.md#compare): exactly {"ok", "scenarios": {NAME:
+    {"outputs", "states", ...}}} with the seven keys per variable; docs/cues.md#perceived-motion
+    adds each scenario's "perceived_motion" block (of the achieved cab motion,
+    docs/motion-base.md#achieved), and its "cue_errors": of the achieved cab motion and, prefixed
+    cmd_, of the commanded one (cues.cue_errors); docs/fly.md#scenario-parameters the scenarios'
+    "params"."""
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.output)
     assert set(doc) == {"ok", "scenarios", "params"} and doc["ok"] is True
-    assert doc["params"] == {"surge-step": {}}                 # (issue 21.4: none to set)
+    assert doc["params"] == {"surge-step": {}}                 # (none to set)
     groups = doc["scenarios"]["surge-step"]
     assert set(groups) == {"outputs", "states", "perceived_motion", "cue_errors"}
     perceived = groups.pop("perceived_motion")
@@ -120,7 +124,7 @@ def test_bad_arguments_are_one_message(tmp_path):
 
 
 def test_an_input_beyond_the_rescale_wraps():
-    """KSS-SYSTEM.md "Input ranges", Part 1 lines 42-46: F_x/W fits MFXWB's word up to 1.748 g,
+    """docs/kss-system.md#input-ranges, Part 1 lines 42-46: F_x/W fits MFXWB's word up to 1.748 g,
     but MUL KXU1 / SALD 3 holds UWD = 1.715 MFXWB only up to 1.02 g. The harness refuses such
     an input; fed as words anyway, the emulated UWD wraps (a jump of 2^16 LSB) where the model
     goes on, and the comparison says so instead of calling it within a bound."""

@@ -1,4 +1,4 @@
-"""Disassembly in the 1975 assembler's syntax (ISA.md 9), one case per operand form."""
+"""Disassembly in the 1975 assembler's syntax (docs/isa.md#assembler), one case per operand form."""
 from __future__ import annotations
 
 import pytest
@@ -53,7 +53,7 @@ def test_every_word_has_a_text_and_unnamed_ones_are_data():
 
 
 def test_smp_words_disassemble_as_mame_names_them():
-    """ISA.md 6 [D] / issue 15: 1081..10BF are ``SMP r,n`` (register in bits 13-15 with MAME's
+    """docs/isa.md#smp: 1081..10BF are ``SMP r,n`` (register in bits 13-15 with MAME's
     names Z P L T X B E A, count in bits 10-12); 1080 and 10C0 are not."""
     texts = {word: disassemble(word) for word in range(0x1081, 0x10C0)}
     assert len(texts) == 63

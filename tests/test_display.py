@@ -1,7 +1,8 @@
-"""Issue 19 point 4: a name that is not text - a file name that is not UTF-8 (Python decodes
-byte FF as ``\\udcff``), a geometry name with ``\\udcff`` in its JSON - is shown escaped
-(``sigma2.text.printable``, the one place) in plot titles and in what the commands print;
-nothing crashes (matplotlib's text layout and a strict UTF-8 standard output both refused it)."""
+"""Printable names (docs/reliability.md#names): a name that is not text - a file name that is not
+UTF-8 (Python decodes byte FF as ``\\udcff``), a geometry name with ``\\udcff`` in its JSON - is
+shown escaped (``sigma2.text.printable``, the one place) in plot titles and in what the commands
+print; nothing crashes (matplotlib's text layout and a strict UTF-8 standard output both refused
+it)."""
 from __future__ import annotations
 
 import json

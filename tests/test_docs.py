@@ -24,7 +24,7 @@ OUTSIDE = re.compile(r"\b(?:ISA|KSS-SYSTEM|DEVELOPERS)\.(?:md|MD)\b|(?i:\bissues
 # The sections of docs/ that are history notes: they name the old citations to map them.
 HISTORY = {"docs/isa.md": ("departures", "citation-map"),
            "docs/kss-system.md": ("corrections", "citation-map")}
-# The 1975 listings' own "ISSUE 3" / "ISSUE 1" (the report's document issue) are not ours.
+# The 1975 listings' own document-issue line (the report's, not ours) is not a citation.
 LISTING_ISSUE = re.compile(r"^\*\s+ISSUE \d\s")
 
 
@@ -183,9 +183,10 @@ def history_lines(path: Path, text: str) -> set[int]:
 
 
 def test_nothing_cites_an_outside_document_or_an_issue_number():
-    """ISA.md, KSS-SYSTEM.md and DEVELOPERS.md are not in the repository and an issue number
-    means nothing to a reader of a clone: a citation names the page and section of docs/ (or
-    states the rule). Only the history notes of docs/ name the old citations."""
+    """The outside pages (OUTSIDE: the machine model, the interface notes and the developers'
+    page as they were before docs/) are not in the repository, and a tracker's number means
+    nothing to a reader of a clone: a citation names the page and section of docs/ (or states
+    the rule). Only the history notes of docs/ name the old citations."""
     found = []
     for path in code_files() + markdown_files():
         text = path.read_text(encoding="utf-8")
@@ -198,6 +199,17 @@ def test_nothing_cites_an_outside_document_or_an_issue_number():
                 continue
             found.append(f"{path.relative_to(ROOT)}:{number}: {line.strip()[:80]}")
     assert not found, found
+
+
+def test_a_readme_section_the_code_cites_is_in_the_readme():
+    """The README keeps only the set-up and the main job; code that cites a section of it by
+    name (README "Name") names one it has, not one that moved to docs/."""
+    headings = {h.strip() for h in re.findall(r"^#{1,6} (.+)$",
+                                              prose((ROOT / "README.md").read_text()), re.M)}
+    stale = [f"{path.relative_to(ROOT)}: {name}" for path in code_files()
+             for name in re.findall(r'README,? "([^"]+)"', path.read_text(encoding="utf-8"))
+             if path.name != "test_docs.py" and name not in headings]
+    assert not stale, stale
 
 
 def test_no_source_line_is_over_100_characters():

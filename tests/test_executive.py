@@ -1,6 +1,6 @@
 """The reconstructed executive (asm/reconstructed/EXEC.asm) running frames of the linked image.
 
-Rules checked (KSS-SYSTEM.md, "The executive protocol"; Part 1 / Part 2 line numbers of
+Rules checked (docs/kss-system.md#executive-protocol; Part 1 / Part 2 line numbers of
 Appendix B): a frame runs fault-free from FRAME_START to FRAME_END on both interpreters; B = 1000
 on entry to MAINMN2 (P2 relies on MAINMN1's B, it never loads BASE10); ACTFLG04 & 0880 makes both
 programs exit at once (P1 27-30, P2 25-30); the six commands go to MOTION-6..MOTION-1 and
@@ -65,7 +65,8 @@ def test_frames_run_fault_free_and_identically_on_both_interpreters(inputs):
 
 
 def test_b_is_1000_on_entry_to_mainmn2_and_untouched_between_the_programs():
-    """KSS-SYSTEM.md: MAINMN2 assumes the B = 1000 MAINMN1 leaves; the executive keeps it."""
+    """B between the programs (docs/kss-system.md#b-handoff): MAINMN2 assumes the B = 1000 MAINMN1
+    leaves; the executive keeps it."""
     symbols = build_image().symbols
     m = machine()
     m.regs[5] = 0xBEEF                      # whatever the last frame left: the executive sets B
@@ -144,7 +145,8 @@ def test_looky_keeps_t_and_b_in_every_call_of_a_frame():
 
 
 def test_rest_frame_instruction_count():
-    """The README's figure: frame 0 of the image (inputs as linked) and the split per program."""
+    """The figure of docs/sources.md#the-executive-protocol-execasm: frame 0 of the image (inputs as
+    linked) and the split per program."""
     image = build_image()
     m = machine()
     m.enable_profile()
@@ -159,7 +161,7 @@ def test_rest_frame_instruction_count():
           for name, (first, last) in image.sections.items()}
     assert us == {"EXEC": 18.9, "LOOKY": 206.4, "MAINMN1": 989.3, "MAINMN2": 1035.9,
                   "MOTOUT": 3280.7}
-    assert round(m.microseconds, 1) == 5531.2              # the ISA.md v1 timing model
+    assert round(m.microseconds, 1) == 5531.2              # the timing model (docs/isa.md#timing)
 
 
 def test_a_runaway_frame_is_stopped_by_the_budget():

@@ -4,7 +4,8 @@
   semantics.py, predecode.py, isa.py, jit.py) and the layouts it reads (job.py, state.py), not
   only fast.py itself (``jit.StampedLocator``); so do those of blocks.py and translate.py,
   which compile that code in.
-- Its decode cache: self-modifying code (ISA.md 5: an instruction is fetched from memory when it
+- Its decode cache: self-modifying code (docs/isa.md#fetch-from-memory: an instruction is fetched
+from memory when it
   executes) through ``Machine.run`` and ``frames.run_frames``, on both interpreters, with the
   results worked out by hand.
 """
@@ -84,7 +85,7 @@ def both(build, run):
 
 def im_walker() -> Machine:
     """``LDA X'60'`` / ``ADD X'70'`` / ``STA X'70'`` / ``IM $-3`` / ``B $-4``: IM adds 1 to the
-    LDA word itself, so pass k loads X'60' + k (IM is a 16-bit add, ISA.md 4)."""
+    LDA word itself, so pass k loads X'60' + k (IM is a 16-bit add, docs/isa.md#im)."""
     m = Machine()
     m.load_words(CODE, [page0(LDA, 0x60), page0(ADD, 0x70), page0(STA, 0x70), rel(IM, -3),
                         rel(B, -4)])
@@ -179,9 +180,9 @@ def test_frames_see_code_written_as_inputs_and_by_the_program():
 # ---------------------------------------------------------------- slices
 @pytest.mark.parametrize("slice_size", [1, 777, 5_000])
 def test_a_flight_cut_into_slices_is_the_same_flight(monkeypatch, slice_size):
-    """The compiled loop returns every fast.SLICE instructions (issue 14.10) and resumes where
-    it stopped: 60 KSS frames (about 780 instructions each, inputs moving) give the same
-    recordings, counts per section and frame, and machine state with slices of 1, 777 (which
+    """The compiled loop returns every fast.SLICE instructions (docs/reliability.md#interrupts) and
+    resumes where it stopped: 60 KSS frames (about 780 instructions each, inputs moving) give the
+    same recordings, counts per section and frame, and machine state with slices of 1, 777 (which
     end inside frames) and 5,000 instructions as in one call."""
     from kss747 import harness
     from kss747 import variables as V
@@ -211,9 +212,9 @@ def test_a_flight_cut_into_slices_is_the_same_flight(monkeypatch, slice_size):
 # ---------------------------------------------------------------- the KSS frame loop, both ways
 @pytest.mark.parametrize("inputs", ["liftoff", "random"])
 def test_300_kss_frames_agree_on_both_interpreters(inputs):
-    """Speed changed nothing (issue 13): 300 frames of the KSS image through run_frames, with
-    the inputs of the liftoff scenario (ground roll, rotation, lift-off: discretes change) or
-    random words in every input but ACTFLG04 (so that the programs run), give the same
+    """Speed changed nothing (docs/speed.md#same-results): 300 frames of the KSS image through
+    run_frames, with the inputs of the liftoff scenario (ground roll, rotation, lift-off: discretes
+    change) or random words in every input but ACTFLG04 (so that the programs run), give the same
     recordings, counts per section and frame, and machine state on both interpreters."""
     from kss747 import harness
     from kss747 import variables as V

@@ -1,4 +1,4 @@
-"""Issue 21 point 7: VRRD's interface scale is an explicit assumption, runnable both ways.
+"""docs/fly.md#vrrd-scale: VRRD's interface scale is an explicit assumption, runnable both ways.
 
 Rule: at the listing's 4 rad/s^2 the cab's roll-acceleration sum SROLLDD is about half the
 aircraft's p dot (the half-scale roll cue); at the summation section's 2 rad/s^2 it agrees with

@@ -1,5 +1,5 @@
-"""sigma2.files: the one bounded input reader of both packages (issue 8 point 5; issue 14
-point 5). The outputs: tests/test_outputs.py."""
+"""sigma2.files: the one bounded input reader of both packages (docs/reliability.md#inputs). The
+outputs: tests/test_outputs.py."""
 from __future__ import annotations
 
 import os
@@ -42,8 +42,8 @@ def test_read_text_locates_the_first_byte_that_is_not_text(tmp_path):
 
 
 def test_read_input_refuses_devices_fifos_and_directories_at_once(tmp_path):
-    """Issue 14 point 5: /dev/zero as an input gave MemoryError; a FIFO with no writer must not
-    hang the reader either."""
+    """Bounded inputs (docs/reliability.md#inputs): /dev/zero as an input gave MemoryError; a FIFO
+    with no writer must not hang the reader either."""
     fifo = tmp_path / "pipe"
     os.mkfifo(fifo)
     for path, kind in (("/dev/zero", "a character device"), (str(fifo), "a FIFO"),

@@ -1,4 +1,4 @@
-"""Issue 21 point 8: the findings of docs/DEVIATIONS.md, measured on the three models.
+"""The findings of docs/DEVIATIONS.md#findings, measured on the three models.
 
 Rules: (a) the wrong-way lateral cue of aileron-step is larger in the report's own equations
 than in the program, because the +g phi_hp compensation of the cab's roll tilt reaches the cab

@@ -1,4 +1,5 @@
-"""Issue 21: flights a 1975 Boeing 747 would fly (loading, pilots, station cues, the variant).
+"""Flights a 1975 Boeing 747 would fly (docs/scenarios.md#the-aircraft-kss747aircraft) (loading,
+pilots, station cues, the variant).
 
 Rules checked: each scenario's cited gross weight, c.g. and inertia (``loading``) are what
 JSBSim flies; the takeoff ground roll stays at or below 0.30 g; in moderate turbulence the

@@ -1,5 +1,6 @@
 """The main job flown: MAINMN1 + MAINMN2 on the emulated Sigma 2, fed by the kinematic
-scenarios, checked against what the 1975 report says the motion cues do (issue 9, Done when)."""
+scenarios, checked against what the 1975 report says the motion cues do
+(docs/kss-system.md#findings)."""
 from __future__ import annotations
 
 import math
@@ -38,9 +39,9 @@ def frame(t: float) -> int:
 
 @pytest.mark.parametrize("name", catalog.names())
 def test_every_scenario_flies_1e4_frames_and_both_interpreters_agree(name):
-    """Issue 9: every named scenario runs 10^4 frames through the frame runner; the reference
-    interpreter (on the first REFERENCE_FRAMES frames, for CI time) leaves memory, recordings
-    and counters identical to the fast path's."""
+    """docs/harness.md#fly: every named scenario runs 10^4 frames through the frame runner; the
+    reference interpreter (on the first REFERENCE_FRAMES frames, for CI time) leaves memory,
+    recordings and counters identical to the fast path's."""
     long = harness.fly(name, LONG)
     assert long.frames == 10_000
     assert np.all(long.frame_us() > 0)
@@ -131,8 +132,9 @@ def test_position_commands_wash_out_to_zero(flights, name, symbol, left):
 def test_aileron_step_roll_acceleration_follows_the_onset_at_half_scale(flights):
     """Fig. 1 / section 9.2: the simulator's roll acceleration follows the aircraft's onset
     while its bank angle returns toward neutral and the aircraft's keeps growing. As programmed
-    (KSS-SYSTEM.md) SROLLDD = BROLLDD + MROLLDD adds the scale-4 high-pass word into a scale-2
-    sum: at the onset the cue is half the aircraft's p' (the as-written model would give 1)."""
+    (docs/kss-system.md#half-scale-roll) SROLLDD = BROLLDD + MROLLDD adds the scale-4 high-pass word
+    into a scale-2 sum: at the onset the cue is half the aircraft's p' (the as-written model would
+    give 1)."""
     f = flights["aileron-step"]
     onset = frame(S.AILERON["start"])
     pdot = f.history.aircraft["pdot"]
@@ -208,8 +210,9 @@ def _file_with_force(tmp_path, value):
 
 
 def test_input_beyond_the_rescale_range_is_refused(tmp_path):
-    """KSS-SYSTEM.md: MUL KSCALE,1 / SALD 3 (Part 1 lines 42-44) wraps beyond |F_x/W| ~ 1.02 g
-    although the MFXWB word holds 1.748 g: fly refuses such an input, naming it."""
+    """Input ranges (docs/kss-system.md#input-ranges): MUL KSCALE,1 / SALD 3 (Part 1 lines 42-44)
+    wraps beyond |F_x/W| ~ 1.02 g although the MFXWB word holds 1.748 g: fly refuses such an input,
+    naming it."""
     limit = V.program_limits(harness.build_image().memory, harness.build_image().symbols)
     assert limit["MFXWB"][1] == pytest.approx(1.748 / (4 * 0.428697), abs=1e-4)
     assert limit["MFYWB"][1] == pytest.approx(0.815, abs=1e-3)
@@ -260,8 +263,8 @@ def test_a_frame_over_its_budget_is_named_by_its_flight_frame(monkeypatch):
 
 def test_counters_account_every_instruction_to_a_program(flights):
     """The frame runner's per-range counters (ranges = the image's sections): each frame's time
-    is the ISA.md 8 model of its counts, and nothing runs outside MAINMN1, MAINMN2, LOOKY, EXEC,
-    MOTOUT."""
+    is the timing model (docs/isa.md#timing) of its counts, and nothing runs outside MAINMN1,
+    MAINMN2, LOOKY, EXEC, MOTOUT."""
     from sigma2.timing import DEFAULT_TIMING
     f = flights["aileron-step"]
     assert f.range_names == ("MAINMN1", "MAINMN2", "LOOKY", "EXEC", "MOTOUT", "other")

@@ -1,5 +1,5 @@
 """``kss747 fly``: the summary, the saved files (exact names, units, metadata), the figure, and
-one clear message with a non-zero exit for every bad option (issue 9 point 6, issue 14 3/7)."""
+one clear message with a non-zero exit for every bad option (docs/reliability.md#cli-errors)."""
 from __future__ import annotations
 
 import json
@@ -76,8 +76,9 @@ def test_plot_draws_the_fig_1_figure(tmp_path):
     ("3600.5", "'3600.5' is not in the range 0.05..3600 s")])
 def test_a_seconds_value_that_is_no_number_in_range_is_a_usage_error(tmp_path, monkeypatch,
                                                                       value, message):
-    """Issue 19 point 5: `--seconds 1_0` flew 10 s and Arabic-Indic digits were taken too; every
-    numeric option takes ASCII decimal notation only (sigma2.options, the one number rule)."""
+    """The number rule (docs/reliability.md#numbers): `--seconds 1_0` flew 10 s and Arabic-Indic
+    digits were taken too; every numeric option takes ASCII decimal notation only (sigma2.options,
+    the one number rule)."""
     monkeypatch.chdir(tmp_path)
     result = kss747("--scenario", "rest", "--seconds", value)
     assert result.exit_code == 2 and message in result.output, result.output
@@ -101,7 +102,8 @@ def test_bad_options_get_one_message_and_exit_1(tmp_path, monkeypatch, args, mes
 
 
 def test_out_of_range_input_is_refused_or_saturated_with_the_frames(tmp_path):
-    """Issue 9 point 3: an input beyond its range stops the run with one message naming it;
+    """Input ranges, refused not wrapped (docs/kss-system.md#input-ranges): an input beyond its
+    range stops the run with one message naming it;
     --saturate clips it and the summary lists the frames."""
     from kss747 import scenario_files as SF
     from kss747 import scenarios as S
@@ -139,7 +141,8 @@ def test_readme_shows_what_fly_prints_and_the_variable_table():
 
 
 def test_the_scenario_file_is_never_an_output(tmp_path):
-    """Issue 14 point 1, for fly: a file read is refused as an output, before anything runs."""
+    """Inputs refused as outputs (docs/reliability.md#outputs), for fly: a file read is refused as
+    an output, before anything runs."""
     from kss747 import scenario_files as SF
     from kss747 import scenarios as S
     h = S.rest(1.0)
@@ -166,8 +169,8 @@ def test_a_scenario_file_flies_its_whole_length_by_default(tmp_path):
 
 
 def test_an_output_on_stdout_is_alone_there():
-    """README "Files": `-` is standard output. `--csv -` held the summary before the CSV and
-    'saved -' after it; now stdout holds the CSV alone (the summary goes to stderr), and two
+    """docs/reliability.md#outputs: `-` is standard output. `--csv -` held the summary before the
+    CSV and 'saved -' after it; now stdout holds the CSV alone (the summary goes to stderr), and two
     outputs on stdout are a usage error."""
     result = kss747("--scenario", "rest", "--seconds", "0.1", "--csv", "-")
     assert result.exit_code == 0, result.output
@@ -195,7 +198,7 @@ def test_a_full_standard_output_is_a_message_not_a_traceback():
 
 
 def test_a_run_over_a_second_shows_a_progress_bar_on_stderr():
-    """README `kss747 fly`: beyond 100 frames on the reference path a progress bar on stderr
+    """docs/fly.md#options: beyond 100 frames on the reference path a progress bar on stderr
     (stdout keeps the summary alone)."""
     result = kss747("--scenario", "rest", "--seconds", "5.5", "--reference")
     assert result.exit_code == 0, result.output

@@ -1,5 +1,6 @@
-"""The frame runner (``sigma2.frames``, issue 9 point 2): both paths agree with each other and
-with running the frames one by one with ``Machine.run``; per-range counts follow ISA.md 8."""
+"""The frame runner (``sigma2.frames``, docs/machine.md#frame-runner): both paths agree with each
+other and with running the frames one by one with ``Machine.run``; per-range counts follow
+docs/isa.md#cycles."""
 from __future__ import annotations
 
 import numpy as np
@@ -134,7 +135,8 @@ SNIPPET = {
 
 @pytest.mark.parametrize("fast", [True, False])
 def test_counts_per_frame_and_range_by_hand(fast):
-    """ISA.md 8 cycle figures, worked out by hand for the snippet above, per range and frame."""
+    """Cycle figures (docs/isa.md#cycles), worked out by hand for the snippet above, per range and
+    frame."""
     m = Machine()
     for address, word in SNIPPET.items():
         m.mem[address] = word
@@ -173,7 +175,8 @@ def test_budget_error_names_the_frame(fast):
 
 @pytest.mark.parametrize("fast", [True, False])
 def test_fault_names_the_frame(fast):
-    """The input of frame 1 overwrites the code with an undefined word (ISA.md 7)."""
+    """The input of frame 1 overwrites the code with an undefined word
+    (docs/isa.md#fault-causes)."""
     m = Machine()
     m.load_words(CODE, [page0(isa.OP_LDA, 0x50), page0(isa.OP_STA, 0x51)])
     with pytest.raises(MachineFault) as info:
@@ -186,7 +189,8 @@ def test_fault_names_the_frame(fast):
 
 @pytest.mark.parametrize("fast", [True, False])
 def test_direct_control_handler_inside_a_frame(fast):
-    """WD X'42' runs its handler (ISA.md 6) in the middle of every frame, P already past it."""
+    """WD X'42' runs its handler (docs/isa.md#direct-handlers) in the middle of every frame, P
+    already past it."""
     m = Machine()
     m.load_words(CODE, [page0(isa.OP_LDA, 0x50), isa.direct_word("WD", HANDLED),
                         page0(isa.OP_STA, 0x51)])

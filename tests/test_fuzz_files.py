@@ -1,4 +1,4 @@
-"""hypothesis over the file families of issue 19 ("Done when": a fuzz test per input family,
+"""hypothesis over the file families (docs/reliability.md#fuzz: a fuzz test per input family,
 fixed budget): scenario files (CSV and NPZ: random bytes, mutated valid files, archives of
 random members) give a History or one ``ScenarioError``; cache entries (flight and
 translation caches, random or mutated, planted in a temporary cache, also as links out of it,
@@ -206,8 +206,8 @@ def test_any_translation_cache_entry_is_used_whole_or_compiled_again(tmp_path_fa
     over random bytes too) planted where they must not be trusted: the run is the reference's
     and both entries are whole after. The object code is planted beside a whole library; the
     library alone (so that the object code is compiled again, reading it). (A whole entry of
-    random code in the private cache would be run: that is the trust model, README
-    "Caches".)"""
+    random code in the private cache would be run: that is the trust model,
+    docs/reliability.md#caches.)"""
     name, good = good_translation[which]
     body = data.draw(st.binary(min_size=1, max_size=300))
     hashed = hashlib.sha256(body).digest() + body

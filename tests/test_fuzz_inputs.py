@@ -1,6 +1,6 @@
 """hypothesis: object files and image files, mutated or random, give a documented error (a
 located SourceError / SourceErrors, exit status 1) or a result, never another exception
-(issue 14, "Done when"). Bounded: small inputs, a few hundred examples, a few seconds each."""
+(docs/reliability.md#fuzz). Bounded: small inputs, a few hundred examples, a few seconds each."""
 import json
 
 from click.testing import CliRunner

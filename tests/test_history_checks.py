@@ -1,8 +1,8 @@
-"""``harness.fly`` of a scenario whose History is wrong (issue 19 point 4, Python API): meta=[1, 2]
-raised TypeError / AttributeError, NaN times flew, a history longer than asked flew all of it.
-Rule (``scenarios.check_history``): a History is checked whole before anything runs and a
-wrong one raises ``Kss747ArgumentTypeError`` (a wrong type) or ``Kss747ArgumentError`` (a wrong
-value), naming the part; ``encode`` and ``input_words`` apply the same check."""
+"""``harness.fly`` of a scenario whose History is wrong (docs/reliability.md#api-arguments, Python
+API): meta=[1, 2] raised TypeError / AttributeError, NaN times flew, a history longer than asked
+flew all of it. Rule (``scenarios.check_history``): a History is checked whole before anything runs
+and a wrong one raises ``Kss747ArgumentTypeError`` (a wrong type) or ``Kss747ArgumentError`` (a
+wrong value), naming the part; ``encode`` and ``input_words`` apply the same check."""
 from __future__ import annotations
 
 import dataclasses

@@ -1,5 +1,6 @@
 """kss747.harness.build_image: the linked KSS image, its symbols and sections, built from the
-package's own sources (issue 9 point 4), also from an installed wheel and any working directory.
+package's own sources (docs/harness.md#image), also from an installed wheel and any working
+directory.
 """
 import hashlib
 import json
@@ -31,7 +32,7 @@ def test_image_is_built_once_and_read_only():
 
 
 def test_every_module_and_xref_symbol_is_there_at_its_linked_address():
-    """Addresses the listings print (KSS-SYSTEM.md memory map; Part 3 ORG X'10A8')."""
+    """Addresses the listings print (docs/kss-system.md#memory-map; Part 3 ORG X'10A8')."""
     s = build_image().symbols
     assert (s["MFXWB"], s["MXC"], s["MROLLC"]) == (0x10A8, 0x10C3, 0x10C8)      # MOTION X-REF
     assert (s["LOOKYSIN"], s["LOOKYCOS"], s["PROGRETN"]) == (0x00E8, 0x00E9, 0x00FD)

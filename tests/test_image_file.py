@@ -1,6 +1,7 @@
-"""Image files (``sigma2.image``; README "The machine"): one reader for ``Machine.load_image``,
-``sigma2 run`` and ``sigma2 dasm``, one writer for ``sigma2 link``; a doubtful line is an error,
-never a comment and never silently overridden (issue 14 point 12)."""
+"""Image files (``sigma2.image``; docs/machine.md#image-files): one reader for
+``Machine.load_image``, ``sigma2 run`` and ``sigma2 dasm``, one writer for ``sigma2 link``; a
+doubtful line is an error, never a comment and never silently overridden
+(docs/reliability.md#untrusted-files)."""
 import pytest
 from click.testing import CliRunner
 

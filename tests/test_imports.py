@@ -1,6 +1,6 @@
-"""No import cycles in sigma2 or kss747 (DEVELOPERS.md: "No import cycles (not even function-level
-ones)"): every ``import`` statement of every module, at module level or inside a function, is an
-edge; the graph must have no cycle."""
+"""No import cycles in sigma2 or kss747, not even function-level ones
+(docs/how-to-change.md#no-import-cycles): every ``import`` statement of every module, at module
+level or inside a function, is an edge; the graph must have no cycle."""
 from __future__ import annotations
 
 import ast

@@ -1,6 +1,6 @@
-"""One test (at least) per rule of ISA.md v1, run on both interpreters (``bench`` fixture).
+"""One test (at least) per rule of docs/isa.md, run on both interpreters (``bench`` fixture).
 
-Test names carry the ISA.md section and rule they check.
+Test names carry the section number and rule they check (docs/isa.md#citation-map).
 """
 from __future__ import annotations
 
@@ -435,11 +435,11 @@ def test_6_other_direct_codes_fault_without_handler(bench, word):
 
 @pytest.mark.parametrize("word", [0x1081, 0x109F, 0x10BF])
 def test_6_smp_faults_as_not_modelled(bench, word):
-    """ISA.md 6: SMP (1081..10BF) is named but not emulated in version 1 (issue 15)."""
+    """docs/isa.md#smp: SMP (1081..10BF) is named but not emulated in version 1."""
     m = bench.machine([word], ov=1)
     with pytest.raises(MachineFault) as info:
         m.run(max_instructions=1, fast=bench.fast)
-    assert info.value.reason == "SMP (multiple-precision mode) is not modelled in ISA.md version 1"
+    assert info.value.reason == "SMP (multiple-precision mode) is not modelled (docs/isa.md#smp)"
     assert info.value.text == f"SMP {'ZPLTXBEA'[word & 7]},{(word >> 3) & 7}"
     assert m.p == AT and m.ov == 1 and m.instructions == 0
 

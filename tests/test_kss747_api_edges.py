@@ -1,6 +1,7 @@
-"""The public kss747 API refuses bad arguments with one error family (issue 14 point 8).
+"""The public kss747 API refuses bad arguments with one error family
+(docs/reliability.md#api-arguments).
 
-Rule (README "Flying the KSS image", ``kss747.checks``): the rules of ``sigma2.checks`` (an int
+Rule (docs/harness.md#fly, ``kss747.checks``): the rules of ``sigma2.checks`` (an int
 or a number is never a bool or a str, a path is a str or ``os.PathLike`` without NUL, a switch
 is a bool, ...), raising ``Kss747ArgumentTypeError`` (a wrong type; also a ``TypeError``) or
 ``Kss747ArgumentError`` (a wrong value; also a ``ValueError``), both ``Kss747Error``s and

@@ -1,5 +1,5 @@
-"""Issue 19 point 2: one Ctrl-C stops every kss747 command (fly, also while JSBSim generates a
-flight; compare; timing; platform; sweep), which exits 130 with one line saying what was
+"""docs/reliability.md#interrupts: one Ctrl-C stops every kss747 command (fly, also while JSBSim
+generates a flight; compare; timing; platform; sweep), which exits 130 with one line saying what was
 interrupted - never a traceback, never click's ``Aborted!`` - and leaves no process running
 (no worker, fork server or resource tracker). An interrupted sweep writes its table: the
 finished runs, the others with status ``interrupted``; a second Ctrl-C changes nothing.
@@ -96,7 +96,7 @@ def sweep_script(out: str, spec: str) -> str:
 @pytest.mark.parametrize("signals, group, runs", [(1, True, 6), (2, True, 6), (1, False, 6),
                                                   (1, True, 3)])
 def test_an_interrupted_sweep_writes_its_finished_runs(tmp_path, signals, group, runs):
-    """Issue 19's reproducer, speed-independent: two runs flown, then each worker inside a
+    """The reproducer, speed-independent: two runs flown, then each worker inside a
     run (or, of 3 runs, one inside a run and one idle); Ctrl-C (once or twice, to the group or
     to the sweep's process alone): the workers are ended at once, the table holds the two
     flown runs and the others as 'interrupted', and the line says so. Before: the workers

@@ -1,6 +1,6 @@
-"""Section 12 checked (issue 22 point 4): in linear operation the lead terms cancel the base's
-lag, so the achieved pose follows the uncompensated motion x_m half a frame late (the hold):
-within the derived tolerance on every axis of every named scenario with linear frames, with
+"""Section 12 checked (docs/motion-base.md#section-12): in linear operation the lead terms cancel
+the base's lag, so the achieved pose follows the uncompensated motion x_m half a frame late (the
+hold): within the derived tolerance on every axis of every named scenario with linear frames, with
 gain 1 and the hold's 25 ms where the motion is large, against about B + 25 ms = 305 ms for the
 same base without the lead terms."""
 import numpy as np

@@ -1,9 +1,9 @@
-"""Issue 19 point 5: one line rule for every reader of text (``sigma2.text.split_lines`` and
-``line_column``): ``\\n`` ends a line, ``\\r\\n`` is one end, and nothing else - form feed,
-``\\x1c``-``\\x1e``, ``\\x85``, ``\\u2028`` and ``\\u2029`` (where ``str.splitlines()`` also
-splits) are characters of their line. So every error is reported on the line that editors and
-``grep -n`` show: in an assembler source, an X-REF file, an image file, a scenario CSV, a sweep
-spec (JSON and TOML) and an object file."""
+"""The line rule (docs/reliability.md#lines): one line rule for every reader of text
+(``sigma2.text.split_lines`` and ``line_column``): ``\\n`` ends a line, ``\\r\\n`` is one end, and
+nothing else - form feed, ``\\x1c``-``\\x1e``, ``\\x85``, ``\\u2028`` and ``\\u2029`` (where
+``str.splitlines()`` also splits) are characters of their line. So every error is reported on the
+line that editors and ``grep -n`` show: in an assembler source, an X-REF file, an image file, a
+scenario CSV, a sweep spec (JSON and TOML) and an object file."""
 from __future__ import annotations
 
 import re

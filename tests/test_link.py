@@ -131,8 +131,8 @@ def test_asect_past_a_smaller_memory_and_unresolved_ref_are_one_message_each(tmp
 
 
 def test_unresolved_sref_is_a_warning_and_links_as_zero(tmp_path, objects):
-    """README "Linker": an unresolved SREF is a warning, printed as the assembler prints its
-    warnings (`file:line:column: warning: ...`), so it is told apart from an error."""
+    """docs/assembler.md#linker: an unresolved SREF is a warning, printed as the assembler prints
+    its warnings (`file:line:column: warning: ...`), so it is told apart from an error."""
     result = CliRunner().invoke(main, ["link", objects[0], asm(tmp_path, "H", HELPER_ONLY),
                                        "--place", "MAIN=2000", "--place", "H=2100", "-o", "-"])
     assert result.exit_code == 0
@@ -359,8 +359,8 @@ def readme_documented_link():
 
 def test_the_readme_documented_link_prints_the_readme_map_and_runs_one_frame(tmp_path,
                                                                               monkeypatch):
-    """README "The documented link", run as written in a copy of asm/: the same map, and
-    `sigma2 run kss.img --until 300B` (the executive's frame end) prints what the README says."""
+    """docs/sources.md#the-documented-link, run as written in a copy of asm/: the same map, and
+    `sigma2 run kss.img --until 300B` (the executive's frame end) prints what the page says."""
     commands, (printed_map, printed_run) = readme_documented_link()
     shutil.copytree(Path(__file__).resolve().parent.parent / "asm", tmp_path / "asm")
     monkeypatch.chdir(tmp_path)
@@ -372,4 +372,4 @@ def test_the_readme_documented_link_prints_the_readme_map_and_runs_one_frame(tmp
         outputs.append(result.output)
     assert outputs[1] == printed_map
     assert outputs[2] == printed_run
-    assert (harness.FRAME_START, harness.FRAME_END) == (0x3000, 0x300B)    # as the README says
+    assert (harness.FRAME_START, harness.FRAME_END) == (0x3000, 0x300B)    # as docs/sources.md says

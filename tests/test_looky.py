@@ -1,10 +1,11 @@
 """LOOKY, the reconstructed sine/cosine routines (asm/reconstructed/LOOKY.asm), run on the machine
 for all 65,536 arguments.
 
-Rules (KSS-SYSTEM.md, "The sine / cosine routines"; Appendix B Part 2 lines 70-120, 339-346):
+Rules (docs/kss-system.md#looky; Appendix B Part 2 lines 70-120, 339-346):
 argument A = angle/pi as a B0 fraction (8000 = -pi), result sin/cos as a B0 fraction with +1 as
 7FFF; called by `RCPYI P,L` / `B *LOOKYSIN` (or `*LOOKYCOS`), return by `RCPY L,P`; T and B
-preserved. The figures asserted here are the README's (section "The reconstructed system code").
+preserved. The figures asserted here are those of
+docs/sources.md#looky-the-sine-and-cosine-routines-lookyasm.
 """
 import re
 import subprocess

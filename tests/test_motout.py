@@ -1,6 +1,7 @@
-"""MOTOUT, the reconstructed motion output program (asm/reconstructed/MOTOUT.asm, issue 22
-point 1): labelled a reconstruction, its constants the geometry's, run after MAINMN2 in every
-frame, its limits (soft stops, cushions, leg speed) and what it reads and writes."""
+"""MOTOUT, the reconstructed motion output program (asm/reconstructed/MOTOUT.asm,
+docs/sources.md#motout-the-motion-output-program-motoutasm): labelled a reconstruction, its
+constants the geometry's, run after MAINMN2 in every frame, its limits (soft stops, cushions, leg
+speed) and what it reads and writes."""
 import subprocess
 import sys
 from pathlib import Path

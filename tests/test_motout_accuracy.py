@@ -1,5 +1,5 @@
-"""MOTOUT's accuracy, derived and measured (issue 22 point 2): the emulated actuator words
-against kss747.platform's float64 transform of the same commands, held within the derived
+"""MOTOUT's accuracy, derived and measured (docs/sources.md#motout-accuracy): the emulated actuator
+words against kss747.platform's float64 transform of the same commands, held within the derived
 bound on every named scenario and on arbitrary commands; the bound a few mm or better."""
 import dataclasses
 
@@ -100,7 +100,8 @@ def test_the_bound_terms():
 
 
 def test_the_bound_anywhere_in_the_stroke(looky):
-    """The README's figure: at most 30.4 steps (0.93 mm) over 7,355 random poses in the stroke."""
+    """The figure of docs/sources.md#motout-accuracy: at most 30.4 steps (0.93 mm) over 7,355 random
+    poses in the stroke."""
     steps, n = A.stroke_bound(looky)
     assert n == 7355 and steps == pytest.approx(30.38, abs=0.01)
     assert steps * A.LSB < BOUND_MM * 1e-3

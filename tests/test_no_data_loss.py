@@ -1,7 +1,7 @@
-"""Issue 19 point 1: no output may replace a file that any run reads. Every output of every
-command is resolved (symbolic links, ``..``, hard links) and refused when it is, or points to,
+"""docs/reliability.md#outputs: no output may replace a file that any run reads. Every output of
+every command is resolved (symbolic links, ``..``, hard links) and refused when it is, or points to,
 an input: the program's assembly sources and X-REF files, its packages, the scenario and spec
-files, the caches' files and directories, or another output (``sigma2.outputs``, README
+files, the caches' files and directories, or another output (``sigma2.outputs``,
 "Files").
 
 The reproducers that aim at the program's own ``asm/`` run in a child process on a copy of the

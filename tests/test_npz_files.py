@@ -1,6 +1,6 @@
-"""The one NPZ reader (``kss747.npzfile``; issue 19 point 4): every damaged archive of the issue
-is refused with one message, as a scenario file (``ScenarioError``, ``Error:`` at the CLI,
-exit 1) and as a flight-cache entry (a warning, flown again, the entry replaced), and no
+"""The one NPZ reader (``kss747.npzfile``; docs/reliability.md#untrusted-files): every damaged
+archive it names is refused with one message, as a scenario file (``ScenarioError``, ``Error:`` at
+the CLI, exit 1) and as a flight-cache entry (a warning, flown again, the entry replaced), and no
 archive makes the reader inflate past its bound. The archives are built here with zipfile and
 struct."""
 from __future__ import annotations

@@ -1,6 +1,7 @@
-"""Object files are untrusted input (issue 14 points 6 and 12): ``read_object`` checks the whole
-structure of sigma2/asm/OBJECT-FORMAT.md (types, ranges, references) and reports one message per
-problem, naming the file and the JSON path; ``sigma2 link`` then refuses with exit status 1."""
+"""Object files are untrusted input (docs/reliability.md#untrusted-files): ``read_object`` checks
+the whole structure of sigma2/asm/OBJECT-FORMAT.md (types, ranges, references) and reports one
+message per problem, naming the file and the JSON path; ``sigma2 link`` then refuses with exit
+status 1."""
 import json
 
 import pytest

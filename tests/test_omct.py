@@ -113,11 +113,12 @@ def test_continuous_prediction_departs_at_high_frequency_only():
 
 
 def test_achieved_omct_is_section_12s_theory_of_the_base():
-    """Issue 22 points 3-5 in the frequency domain: the cab motion the base makes of MOTOUT's
-    words, over the commanded one, is the lead L(z) and the held lag (lead_lag.cab_response)
-    within 1 % and 1 deg from 0.25 to 15.85 rad/s, in the pitch and roll rates and the surge
-    specific force: up to 1.20 times the commanded at 6.3 rad/s (the backward-difference lead
-    over the lag and the hold), 68 deg behind it at 15.85 rad/s in the rates."""
+    """The achieved motion (docs/cues.md#omct-achieved) in the frequency domain: the cab motion the
+    base makes of MOTOUT's words, over the commanded one, is the lead L(z) and the held lag
+    (lead_lag.cab_response) within 1 % and 1 deg from 0.25 to 15.85 rad/s, in the pitch and roll
+    rates and the surge specific force: up to 1.20 times the commanded at 6.3 rad/s (the
+    backward-difference lead over the lag and the hold), 68 deg behind it at 15.85 rad/s in the
+    rates."""
     w = (0.251, 1.0, 3.981, 6.31, 15.849)
     r = omct.run((1, 2, 4), frequencies=w, models=("emulated", "achieved"))
     for n, kind in ((1, "rate"), (2, "rate"), (4, "force")):

@@ -1,4 +1,4 @@
-"""The output program in ``kss747 timing`` (issue 22 point 6): MOTOUT accounted as a program of
+"""The output program in ``kss747 timing`` (docs/timing.md): MOTOUT accounted as a program of
 its own, with the LOOKY calls it makes, per frame in ``--json``; the gap to Table 3's 7.0 ms
 and what the output program closes of it."""
 import json

@@ -1,6 +1,5 @@
 """sigma2.outputs: the one rule that checks every output of a command and the one set that puts
-them in place together, for both packages (issue 8 point 5; issue 14 points 1-3; issue 19
-point 1)."""
+them in place together, for both packages (docs/reliability.md#outputs)."""
 from __future__ import annotations
 
 import os
@@ -89,7 +88,8 @@ def test_a_symlink_stays_a_link_and_its_target_is_written(tmp_path):
 
 
 def test_the_null_device_is_written_through_and_stays_a_character_device():
-    """Issue 14 point 2: `-o /dev/null` run as root replaced /dev/null with a regular file."""
+    """Writes through devices and links (docs/reliability.md#outputs): `-o /dev/null` run as root
+    replaced /dev/null with a regular file."""
     before = set(os.listdir(os.path.dirname(os.devnull)))
     outputs.check_output(os.devnull)
     outputs.write_output(os.devnull, b"x" * 100000)
@@ -191,7 +191,8 @@ def kss747(*args):
 
 
 def test_fly_out_writes_exactly_the_named_file(tmp_path):
-    """Issue 14 point 3: `--out res` printed "saved res" but wrote res.npz."""
+    """Output paths checked first (docs/reliability.md#outputs): `--out res` printed "saved res" but
+    wrote res.npz."""
     import numpy as np
     result = kss747("fly", "--seconds", "0.5", "--out", str(tmp_path / "res"))
     assert result.exit_code == 0 and f"saved {tmp_path / 'res'}" in result.output
@@ -203,8 +204,8 @@ def test_fly_out_writes_exactly_the_named_file(tmp_path):
                                            ("x.txt", "unknown image format 'txt'"),
                                            ("old.npz", "names the same file for another output")])
 def test_fly_refuses_a_bad_output_before_running(tmp_path, plot, message):
-    """Issue 14 points 3 and 7: `--out old.npz --plot nodir/x.png` overwrote old.npz and then
-    failed; `--plot x.txt` failed in matplotlib after the run."""
+    """Output paths checked first (docs/reliability.md#outputs): `--out old.npz --plot nodir/x.png`
+    overwrote old.npz and then failed; `--plot x.txt` failed in matplotlib after the run."""
     old = tmp_path / "old.npz"
     old.write_bytes(b"earlier run")
     result = kss747("fly", "--out", str(old), "--plot", str(tmp_path / plot))
@@ -257,7 +258,7 @@ def test_sigma2_asm_writes_through_the_same_writer(tmp_path):
 
 
 
-# --- issue 19: the one rule and standard output -----------------------------------------------
+# --- docs/reliability.md#outputs: the one rule and standard output --------------------------------
 
 def test_a_protected_directory_holds_no_output_by_any_spelling(tmp_path):
     prog = tmp_path / "prog"
@@ -291,9 +292,9 @@ def test_an_output_that_is_standard_output_counts_as_dash():
 
 @pytest.mark.parametrize("csv", ["/dev/stdout", "x.csv"])
 def test_fly_csv_onto_its_own_standard_output_holds_the_csv_alone(tmp_path, csv):
-    """Reproducer (issue 19 point 5): `kss747 fly --csv /dev/stdout > x.csv` put the summary at
-    the top of the CSV; so did `--csv x.csv > x.csv` (then the rename lost it). An output that
-    resolves to this process's standard output counts as `-`: the summary goes to stderr."""
+    """Reproducer (docs/reliability.md#outputs): `kss747 fly --csv /dev/stdout > x.csv` put the
+    summary at the top of the CSV; so did `--csv x.csv > x.csv` (then the rename lost it). An output
+    that resolves to this process's standard output counts as `-`: the summary goes to stderr."""
     with open(tmp_path / "x.csv", "w") as out:
         proc = subprocess.run([sys.executable, "-c", "import sys; from kss747.cli import main; "
                                "main(sys.argv[1:])", "fly", "--scenario", "rest", "--seconds",

@@ -1,7 +1,7 @@
-"""Issue 19 point 1, fuzzed: random output paths - the inputs and the program's files reached
-directly, through ``.`` and ``..``, absolute, relative and chained symbolic links, links to
-their directories and hard links; directories; new names; one file named for two outputs -
-given to one ``OutputSet`` and committed never change a byte or an inode of an input or a
+"""The output rule (docs/reliability.md#outputs), fuzzed: random output paths - the inputs and the
+program's files reached directly, through ``.`` and ``..``, absolute, relative and chained symbolic
+links, links to their directories and hard links; directories; new names; one file named for two
+outputs - given to one ``OutputSet`` and committed never change a byte or an inode of an input or a
 protected file, never add a file to a protected directory, and leave no temporary file. What is
 accepted is written, each output holding its own data."""
 from __future__ import annotations

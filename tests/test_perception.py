@@ -81,8 +81,8 @@ def test_aileron_step_roll_entry_gives_a_false_lateral_cue():
 
 def test_cues_are_the_cabs_achieved_motion_commanded_beside():
     """The simulator side is cues.flight_cab: the cab motion the base achieves (Flight.achieved,
-    issue 22 point 5); cues.cab is the commanded one, Flight.cab_specific_force and the body
-    rates of MYAWSM, MPITCHSM, MROLLSM. The assessment names its source."""
+    docs/motion-base.md#achieved); cues.cab is the commanded one, Flight.cab_specific_force and the
+    body rates of MYAWSM, MPITCHSM, MROLLSM. The assessment names its source."""
     f = harness.fly("aileron-step", 5.0)
     c = cues.flight_cab(f)
     assert c.source == cues.SOURCE_ACHIEVED

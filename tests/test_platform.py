@@ -1,5 +1,5 @@
 """kss747.platform: the Stewart transform (report Fig. 2 block 13), its fitted geometry and
-Table 1 limit checks (issue 5)."""
+Table 1 limit checks (docs/motion-base.md)."""
 from __future__ import annotations
 
 import itertools
@@ -520,9 +520,9 @@ def test_committed_geometry_is_the_layout_its_fit_parameters_describe():
 # --- the package -------------------------------------------------------------------------------
 
 def test_platform_package_is_small_modules_and_draws_only_through_plots():
-    """Issue 8 point 4: no module of kss747/platform/ over ~300 lines; matplotlib is imported by
-    kss747/plots.py alone, and only when a figure is drawn (so `import kss747.platform` is
-    light)."""
+    """Module sizes, lazy matplotlib (docs/how-to-change.md#house-rules): no module of
+    kss747/platform/ over ~300 lines; matplotlib is imported by kss747/plots.py alone, and only when
+    a figure is drawn (so `import kss747.platform` is light)."""
     import subprocess
     import sys
     root = Path(pf.__file__).parent
@@ -538,8 +538,8 @@ def test_platform_package_is_small_modules_and_draws_only_through_plots():
 
 
 def test_platform_plot_on_stdout_keeps_the_text_off_it():
-    """README "Files": `--plot -` writes the figure to standard output, alone (the description
-    went there too, before the PNG bytes)."""
+    """docs/reliability.md#outputs: `--plot -` writes the figure to standard output, alone (the
+    description went there too, before the PNG bytes)."""
     result = CliRunner().invoke(main, ["platform", "--plot", "-"])
     assert result.exit_code == 0, result.output
     assert result.stdout_bytes.startswith(b"\x89PNG")

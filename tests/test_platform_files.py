@@ -1,5 +1,6 @@
-"""Geometry and Table-1 files are untrusted input (issue 14 points 5 and 6): every problem is a
-GeometryError naming the file and the field, never another exception, whatever the file holds."""
+"""Geometry and Table-1 files are untrusted input (docs/reliability.md#untrusted-files): every
+problem is a GeometryError naming the file and the field, never another exception, whatever the file
+holds."""
 from __future__ import annotations
 
 import json
@@ -67,7 +68,8 @@ def test_every_problem_gets_its_own_line(tmp_path):
 
 
 def test_a_device_or_oversized_geometry_file_is_refused(tmp_path, monkeypatch):
-    """Issue 14 point 5: `kss747 platform --geometry /dev/zero` gave MemoryError."""
+    """Bounded inputs (docs/reliability.md#inputs): `kss747 platform --geometry /dev/zero` gave
+    MemoryError."""
     result = CliRunner().invoke(main, ["platform", "--geometry", "/dev/zero"])
     assert result.exit_code == 1 and result.output == (
         "Error: /dev/zero: cannot read geometry file: it is a character device, not a regular "

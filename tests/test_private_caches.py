@@ -1,6 +1,6 @@
-"""The test suite never reads or writes the user's caches (issue 21 point 6): ``conftest``'s
-``run_caches`` points ``KSS747_CACHE`` and ``SIGMA2_TRANSLATE_DIR`` at the run's temporary
-directory for the whole run, child processes included.
+"""The test suite never reads or writes the user's caches (docs/reliability.md#test-caches):
+``conftest``'s ``run_caches`` points ``KSS747_CACHE`` and ``SIGMA2_TRANSLATE_DIR`` at the run's
+temporary directory for the whole run, child processes included.
 
 ``test_a_run_leaves_the_users_caches_alone`` runs pytest in a child whose home directory is
 new and empty and whose environment names no cache, on ``test_flights_and_translations_go_to

@@ -91,16 +91,18 @@ LONGITUDINAL = ("UWD", "WWD", "UBD", "WBD", "UBCD", "WBCD", "BXDD", "BXDM", "BXM
 
 
 def test_tracks_the_emulated_program_on_the_longitudinal_chain(tracked):
-    """Issue 11.1: on a short synthetic run the model tracks the machine within a few LSB along
-    MAINMN1's longitudinal and vertical chain (Part 1 lines 41-136, 425-564, 689-720)."""
+    """The as-programmed model (docs/regression.md#as-programmed): on a short synthetic run the
+    model tracks the machine within a few LSB along MAINMN1's longitudinal and vertical chain (Part
+    1 lines 41-136, 425-564, 689-720)."""
     model, machine = tracked
     worst = {n: float(np.max(np.abs(machine[n] - model.lsb(n)))) for n in LONGITUDINAL}
     assert max(worst.values()) <= 4, worst
 
 
 def test_every_variable_within_its_derived_bound(tracked, k):
-    """Issue 11.4: |emulator - as-programmed| <= the bound derived from the quantisation nodes
-    and the linearised program's gains, for every variable of the run."""
+    """Derived bounds (docs/regression.md#bounds): |emulator - as-programmed| <= the bound derived
+    from the quantisation nodes and the linearised program's gains, for every variable of the
+    run."""
     model, machine = tracked
     b = compare.bounds(model, k, compare.looky_error_lsb())
     for n in ref.VARIABLES:
@@ -113,7 +115,8 @@ def test_every_variable_within_its_derived_bound(tracked, k):
 
 def test_table2_constants_are_the_words_unrounded(image, k):
     """Table 2 / ERRATA table 3: each DEC word is its Table 2 program value rounded to the word
-    (ISA.md 9), so the nominal constant differs from it by at most half an LSB of that word."""
+    (docs/isa.md#dec), so the nominal constant differs from it by at most half an LSB of that
+    word."""
     t2 = ref.table2_constants(image.memory, image.symbols)
     for n in ref.CONSTANTS:
         ratio = t2[n] / k[n]
@@ -124,8 +127,8 @@ def test_table2_constants_are_the_words_unrounded(image, k):
 
 def test_hold_lasts_21_frames_at_both_transitions_and_at_start_on_ground(k):
     """Part 1 lines 141-155: a VBOG change sets STOPFLAG -1 and TIMER -20; TIMER counts up by IM
-    for 20 frames, so the hold lasts the detecting frame + 20 (KSS-SYSTEM.md); LTCNDT starts 0,
-    so a run that starts on the ground holds at once."""
+    for 20 frames, so the hold lasts the detecting frame + 20 (docs/kss-system.md#ground-air-hold);
+    LTCNDT starts 0, so a run that starts on the ground holds at once."""
     vbog = np.full(300, 0xFFFF, dtype=np.int64)
     vbog[100:200] = 0
     run = ref.run(_words(300, VBOG=vbog), k)

@@ -1,8 +1,9 @@
-"""Scenario files within their limits are read in bounded memory (issue 19 point 4: a 256 MiB
-CSV within the documented limit took 6 GB and failed). Rule (README "Files"): a CSV is read a
-row at a time into one float64 table, its rows' text never kept (about twice the file's size
-at the peak, the text and its bytes while it is decoded), at most ``MAX_FILE_FRAMES`` rows; an
-NPZ file's arrays are bounded by ``kss747.npzfile`` and the same frame count."""
+"""Scenario files within their limits are read in bounded memory (docs/reliability.md#inputs: a 256
+MiB CSV within the documented limit took 6 GB and failed). Rule
+(docs/reliability.md#scenario-csv-files-in-bounded-memory): a CSV is read a row at a time into one
+float64 table, its rows' text never kept (about twice the file's size at the peak, the text and its
+bytes while it is decoded), at most ``MAX_FILE_FRAMES`` rows; an NPZ file's arrays are bounded by
+``kss747.npzfile`` and the same frame count."""
 from __future__ import annotations
 
 import tracemalloc

@@ -1,6 +1,6 @@
-"""Issue 21 point 4: every scenario parameter on the command line. ``kss747 fly --scenario
-turbulence --param severity=6 --param seed=3`` (also ``timing`` and ``compare``) flies the
-flight ``turbulence(severity=6, seed=3)`` of the Python API; ``fly --list`` shows each
+"""docs/fly.md#scenario-parameters: every scenario parameter on the command line. ``kss747 fly
+--scenario turbulence --param severity=6 --param seed=3`` (also ``timing`` and ``compare``) flies
+the flight ``turbulence(severity=6, seed=3)`` of the Python API; ``fly --list`` shows each
 scenario's parameters with their defaults and values; a parameter the scenario does not have,
 one given twice or a bad value is a usage error: exit status 2, one ``Error:`` line, nothing
 flown. Values follow the number rule (``sigma2.text``: ASCII digits only), held here against a

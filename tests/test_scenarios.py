@@ -1,5 +1,5 @@
 """kss747.scenarios / kss747.catalog: the kinematic scenarios are one consistent motion each,
-scenario files are read or refused with one located message (issue 9 point 5)."""
+scenario files are read or refused with one located message (docs/scenarios.md#files)."""
 from __future__ import annotations
 
 import math
@@ -150,7 +150,7 @@ def test_bad_cell_names_file_line_and_column(tmp_path):
 
 @pytest.mark.parametrize("cell", ["1_0", "\u0663", "0x1", "", "1e", "--1", "1.5.1"])
 def test_a_cell_is_an_ascii_decimal_number(tmp_path, cell):
-    """README "Scenario files": a cell that is not a number is an error at its line; Python's
+    """docs/scenarios.md#files: a cell that is not a number is an error at its line; Python's
     float takes '1_0' (10) and the Arabic-Indic '\u0663' (3), which would fly a wrong input."""
     path = _write_csv(tmp_path / "bad.csv", S.rest(1.0))
     lines = path.read_text().splitlines()
@@ -223,8 +223,9 @@ def test_catalog_names_and_unknown():
     (b"", "empty.csv", "empty"),
 ])
 def test_unreadable_scenario_files_are_one_message(tmp_path, content, name, message):
-    """Issue 14 point 5: a device or a huge file is refused through sigma2.files.read_input
-    (regular files only, at most MAX_FILE_BYTES), a broken archive or text is one message."""
+    """Bounded inputs (docs/reliability.md#inputs): a device or a huge file is refused through
+    sigma2.files.read_input (regular files only, at most MAX_FILE_BYTES), a broken archive or text
+    is one message."""
     path = name if content is None else str(tmp_path / name)
     if content is not None:
         (tmp_path / name).write_bytes(content)
@@ -258,7 +259,7 @@ def test_a_row_with_another_number_of_fields_is_refused_at_its_line(tmp_path):
     (dict(t=np.arange(20) * 0.1), r"column t, element 1 \(frame 1\): 0.1 s, expected 0.05 s"),
 ])
 def test_a_bad_npz_file_names_the_column_and_element(tmp_path, change, message):
-    """README "Scenario files" for NPZ: a problem names the file, the column and the element."""
+    """docs/scenarios.md#files for NPZ: a problem names the file, the column and the element."""
     h = S.rest(1.0)
     path = tmp_path / "bad.npz"
     np.savez(path, **{**{k: h.si[k] for k in SF.REQUIRED_COLUMNS}, **change})

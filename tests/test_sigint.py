@@ -1,6 +1,7 @@
-"""Issue 14 point 10: no hang. Ctrl-C (SIGINT, sent with os.kill to a child process) stops
-``Machine.run`` (both interpreters), ``run_frames`` and ``sigma2 run`` promptly, at an instruction
-boundary; every run has a stated, sane default bound (README "Bounds and Ctrl-C").
+"""Ctrl-C, bounded runs (docs/reliability.md#interrupts): no hang. Ctrl-C (SIGINT, sent with os.kill
+to a child process) stops ``Machine.run`` (both interpreters), ``run_frames`` and ``sigma2 run``
+promptly, at an instruction boundary; every run has a stated, sane default bound
+(docs/machine.md#bounded-runs).
 
 No outcome here depends on how fast an engine or the machine is: the child says "running" from
 inside its first slice (``tiers.call`` or ``cpu.run_reference``, patched) and waits there until
@@ -63,7 +64,7 @@ CHILD = HANDSHAKE + textwrap.dedent(f"""
             m.run(max_instructions=2**62, fast=sys.argv[1] == "fast")
         print("not interrupted")
     except KeyboardInterrupt:
-        # B $: one memory cycle per instruction, P back at the loop (ISA.md 8)
+        # B $: one memory cycle per instruction, P back at the loop (docs/isa.md#cycles)
         print("interrupted", m.p, m.instructions, m.cycles, flush=True)
 """)
 

@@ -1,8 +1,8 @@
-"""The specification pages stay true to the code: ``docs/isa.md`` (the machine model),
-``docs/kss-system.md`` (the programs' interface) and the citation inventory ``docs/citations.md``.
+"""The specification pages stay true to the code: ``docs/isa.md`` (the machine model) and
+``docs/kss-system.md`` (the programs' interface).
 
-Checked: every link and cited anchor of the three pages resolves (a planned page must be one that
-``docs/citations.md`` lists); every [A] rule key the code cites has its anchor in docs/isa.md;
+Checked: every link and cited anchor of the two pages resolves (``tests/test_docs.py`` checks the
+same of every page); every [A] rule key the code cites has its anchor in docs/isa.md;
 the generated tables of docs/kss-system.md are what ``tools/kss_system_table.py`` prints from
 ``kss747`` today; every test, file and symbol the pages name exists; and the interface claim
 that a frame does not depend on the registers and indicators it starts with
@@ -21,7 +21,7 @@ from sigma2 import isa
 
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
-PAGES = ("isa.md", "kss-system.md", "citations.md")
+PAGES = ("isa.md", "kss-system.md")
 CODE = ("sigma2", "kss747", "tests", "tools")
 
 
@@ -42,15 +42,8 @@ def anchors(text: str) -> set[str]:
     return found
 
 
-def planned_pages() -> set[str]:
-    """The pages docs/citations.md plans (its "Planned pages" table), as ``docs/NAME.md``."""
-    section = read("citations.md").split('<a id="planned-pages"></a>', 1)[1]
-    section = section.split("\n\n<a id=", 1)[0]
-    return set(re.findall(r"^\| `(docs/[\w-]+\.md)` \|", section, re.M))
-
-
 def targets(name: str) -> list[tuple[str, str]]:
-    """(page, anchor) of every link and every cited ``docs/PAGE.md#anchor`` of a page; page
+    """(page, anchor) of every link and every cited docs/ page and anchor of a page; page
     relative to the repository, anchor "" for a link to a whole page."""
     text = read(name)
     found = []
@@ -66,17 +59,14 @@ def targets(name: str) -> list[tuple[str, str]]:
 
 @pytest.mark.parametrize("name", PAGES)
 def test_every_link_and_cited_anchor_resolves(name):
-    """The citation maps of docs/isa.md and docs/kss-system.md and every target row of
-    docs/citations.md name anchors that exist; a page that does not exist yet is planned."""
-    planned = planned_pages()
+    """The citation maps of docs/isa.md and docs/kss-system.md name anchors that exist."""
     found = targets(name)
-    assert len(found) > (20 if name != "citations.md" else 200)
+    assert len(found) > 20
     missing = []
     for path, anchor in found:
         page = ROOT / path
         if not page.exists():
-            if path not in planned:
-                missing.append(f"{path} (no such page, not planned)")
+            missing.append(f"{path} (no such page)")
             continue
         if anchor and anchor not in anchors(page.read_text(encoding="utf-8")):
             missing.append(f"{path}#{anchor}")
@@ -156,19 +146,9 @@ def test_every_test_and_file_the_pages_name_exists(name):
             missing.append(f"{path}::{test}")
     spans = re.findall(r"`((?:sigma2|kss747|tests|tools|asm|docs)/[\w./-]+?)(?::\d+)?`", text)
     for path in spans:
-        if not (ROOT / path).exists() and path.split("#")[0] not in planned_pages():
+        if not (ROOT / path).exists():
             missing.append(path)
     assert not missing, missing
-
-
-def test_the_citation_inventory_counts_its_rows():
-    """Each section of docs/citations.md says how many citations its table holds."""
-    text = read("citations.md")
-    sections = re.findall(r"^## \d\. .*?\((\d+)\)\n(.*?)(?=^## |\Z)", text, re.M | re.S)
-    assert len(sections) == 4
-    for count, body in sections:
-        rows = [r for r in body.splitlines() if r.startswith("| `")]
-        assert len(rows) == int(count)
 
 
 def test_a_frame_does_not_depend_on_the_registers_and_indicators_it_starts_with():

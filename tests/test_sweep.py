@@ -1,4 +1,4 @@
-"""Batch sweeps (issue 13, point 4): the spec, constants patched by symbol as their DEC words,
+"""Batch sweeps (docs/sweeps.md): the spec, constants patched by symbol as their DEC words,
 failing runs recorded, local and Dask runs giving one table, the CSV / Parquet round trip."""
 from __future__ import annotations
 
@@ -85,8 +85,8 @@ BAD_SPECS = [
 
 @pytest.mark.parametrize("text, message", BAD_SPECS)
 def test_a_bad_spec_gets_one_located_message(tmp_path, text, message):
-    """A bad spec is refused with the file and the key (DEVELOPERS.md: a clear, located error;
-    never a traceback at the CLI)."""
+    """A bad spec is refused with the file and the key (docs/reliability.md#errors: a clear, located
+    error; never a traceback at the CLI)."""
     path = write(tmp_path, text)
     with pytest.raises(sweep.SpecError) as info:
         sweep.load_spec(path)
@@ -143,7 +143,7 @@ def test_runs_are_scenarios_times_variants(tmp_path):
 
 def test_constants_are_the_dec_words_of_the_listing():
     """Every DEC constant found is the word in the linked image at its symbol's address, and
-    reads back at its own B scale (ISA.md 9: DEC xBn = x * 2^(15+n)); KX1 is Part 1 line 380
+    reads back at its own B scale (docs/isa.md#dec: DEC xBn = x * 2^(15+n)); KX1 is Part 1 line 380
     ``KX1 DEC -03E-2B3`` (word E148); KP14 EQU KP13 (line 362) names KP13's word."""
     image = harness.build_image()
     found = sweep.dec_constants()
@@ -198,8 +198,8 @@ def test_table_reports_the_patched_word(tmp_path):
 def test_a_failing_run_is_recorded_and_the_others_go_on(tmp_path):
     """Forces x 10: surge-step's 2 m/s^2 step becomes F_x/W = 2.04 g, beyond the program's own
     range (+-1.019 g: LOOP1's MUL KXU1 / SALD 3 wraps beyond it) and the harness refuses the run
-    (issue 9: an input that does not fit is reported, never wrapped); that row holds the
-    error, the other run is flown."""
+    (docs/kss-system.md#input-ranges: an input that does not fit is reported, never wrapped); that
+    row holds the error, the other run is flown."""
     text = ('seconds = 3\nscenarios = ["surge-step"]\n[[variants]]\nname = "as-1975"\n'
             '[[variants]]\nname = "hard"\nscale = { force = 10 }\n')
     result = sweep.run_sweep(sweep.load_spec(write(tmp_path, text)), workers=2)
@@ -246,7 +246,7 @@ def test_body_rates_of_a_known_attitude():
 
 
 def test_local_and_local_cluster_give_identical_tables(tmp_path):
-    """The same spec in local processes and on a Dask LocalCluster (issue 13: ``--dask``
+    """The same spec in local processes and on a Dask LocalCluster (docs/sweeps.md, ``--dask``
     tested in CI against a LocalCluster): the same table, cell for cell."""
     from dask.distributed import LocalCluster
     spec = sweep.load_spec(write(tmp_path, SMALL))
@@ -262,7 +262,7 @@ def test_local_and_local_cluster_give_identical_tables(tmp_path):
 
 
 def test_cli_runs_the_readme_example_locally_and_on_a_local_cluster(tmp_path):
-    """``kss747 sweep docs/sweep-example.toml`` (README "Sweeps") writes one table, locally
+    """``kss747 sweep docs/sweep-example.toml`` (docs/sweeps.md) writes one table, locally
     and with --dask on a LocalCluster, and the two files are the same bytes."""
     from dask.distributed import LocalCluster
     local, remote = tmp_path / "local.csv", tmp_path / "dask.csv"
@@ -308,7 +308,8 @@ def test_cli_refuses_bad_outputs_and_schedulers(tmp_path, monkeypatch):
     for args in (["--dask", ""], ["--dask", " ", "--workers", "2"]):
         result = CliRunner().invoke(main, ["sweep", spec, *args])
         assert result.exit_code == 2 and "--dask: no address given" in result.output, args
-    # defect: `--out -` (README "Files": standard output) was refused as "a file without suffix"
+    # defect: `--out -` (docs/reliability.md#outputs: standard output) was refused as "a file
+    # without suffix"
     dash = CliRunner().invoke(main, ["sweep", spec, "--out", "-", "--workers", "1"])
     assert dash.exit_code == 0 and dash.stdout.startswith("run,scenario,"), dash.output
     with pytest.raises(sweep.SweepError, match="no Dask scheduler address"):

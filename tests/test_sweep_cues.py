@@ -1,4 +1,5 @@
-"""The sweep's cue columns (kss747.cue_columns, the spec's [cues] table, issue 23.5)."""
+"""The sweep's cue columns (kss747.cue_columns, the spec's [cues] table,
+docs/sweeps.md#the-table)."""
 from __future__ import annotations
 
 import pytest

@@ -1,4 +1,4 @@
-"""Issue 19 point 3: ``--dask`` at something that is not a working Dask cluster is one
+"""docs/reliability.md#dask-peers: ``--dask`` at something that is not a working Dask cluster is one
 ``Error:`` line within stated bounds (``kss747.sweep.cluster``: HANDSHAKE_TIMEOUT_S,
 WORKERS_TIMEOUT_S), never ``Unable to allocate 3.07 EiB``, never a hang; Ctrl-C during a Dask
 sweep releases its runs on the cluster and keeps the finished ones.

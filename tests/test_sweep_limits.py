@@ -1,4 +1,4 @@
-"""Issue 19 points 4 and 5 (sweeps): a spec is refused at its file and key before anything is
+"""docs/reliability.md#sweep-specs: a spec is refused at its file and key before anything is
 expanded or flown (``kss747.sweep.spec``: depth, text, integers, run count); the sweep API
 raises only documented Kss747Errors, checked before anything runs; a sweep says how many
 workers it used; a scenario file without the aircraft channels gives empty cue columns.
@@ -188,8 +188,8 @@ def test_the_summary_names_the_workers_used(tmp_path):
 
 
 def test_a_scenario_file_without_aircraft_channels(tmp_path):
-    """The README calls the aircraft channels optional: a sweep over a file with only the
-    required columns flies (was: KeyError 'fx_pilot' in every run); the cue columns that need
+    """docs/scenarios.md#files calls the aircraft channels optional: a sweep over a file with only
+    the required columns flies (was: KeyError 'fx_pilot' in every run); the cue columns that need
     them are empty, every other metric is there."""
     history = scenarios.KINEMATIC["aileron-step"].history(2.0)
     lines = [",".join(scenario_files.REQUIRED_COLUMNS)]

@@ -1,4 +1,5 @@
-"""Table 2 of the report against the assembled constants (issue 4, Appendix A / Table 2).
+"""Table 2 of the report against the assembled constants (docs/sources.md#table-2, Appendix A /
+Table 2).
 
 Every K-parameter of Table 2 with a numeric program value must be a DEC word of MAINMN1, MAINMN2
 or the X-REF block (directly, or through an EQU) whose value, read at the word's own B scale

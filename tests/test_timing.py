@@ -1,4 +1,4 @@
-"""The ISA.md 8 cycle model: parameters, per-address profile and per-range time."""
+"""The cycle model (docs/isa.md#timing): parameters, per-address profile and per-range time."""
 from __future__ import annotations
 
 import numpy as np
@@ -77,9 +77,9 @@ def test_profiles_agree_on_random_programs():
 
 
 def test_time_of_an_array_of_counts_vectors():
-    """ISA.md 8: time = T * cycles + MUL extra * MULs + DIV extra * DIVs + shift time *
-    positions, for every vector of an array [..., N_COUNTERS] as for one vector or a Counts;
-    an array of non-integers, of another width or with a negative count is refused."""
+    """Time formula (docs/isa.md#time-extras): time = T * cycles + MUL extra * MULs + DIV extra *
+    DIVs + shift time * positions, for every vector of an array [..., N_COUNTERS] as for one vector
+    or a Counts; an array of non-integers, of another width or with a negative count is refused."""
     from sigma2.errors import ArgumentError, ArgumentTypeError
     from sigma2.state import N_COUNTERS, Counter, Counts
     model = TimingModel(cycle_us=0.75, mul_extra_us=4.0, div_extra_us=9.5,

@@ -1,5 +1,5 @@
 """kss747.timing_report: modelled time per frame and program beside the report's Tables 3 and 4
-(issue 12), under the ISA.md 8 timing model."""
+(docs/timing.md), under the timing model (docs/isa.md#timing)."""
 from __future__ import annotations
 
 import itertools
@@ -46,8 +46,8 @@ M3       DATA     -3
          END      START
 """
 BASE = 0x0400
-# Hand count, ISA.md 8 (fetch + operand cycles): LDA 2, BAZ 1, MUL 2 (+6.3 us), SALD 1 (+0.1 us
-# per position), RCPY 1, STA 2 | LDX 2, then 3 x (IM 3, BIX 1).
+# Hand count, docs/isa.md#cycles (fetch + operand cycles): LDA 2, BAZ 1, MUL 2 (+6.3 us), SALD 1
+# (+0.1 us per position), RCPY 1, STA 2 | LDX 2, then 3 x (IM 3, BIX 1).
 PART1_SQUARE = (6, 2 + 1 + 2 + 1 + 1 + 2, 1, 0, 1)      # instructions, cycles, MUL, DIV, shifts
 PART1_ZERO = (3, 2 + 1 + 2, 0, 0, 0)                    # LDA, BAZ taken, STA
 PART2 = (7, 2 + 3 * (3 + 1), 0, 0, 0)
@@ -132,8 +132,8 @@ def test_stated_average_frame_and_resolution():
 # ---------------------------------------------------------------- the accounting
 @pytest.mark.parametrize("fast", [False, True], ids=["cpu", "fast"])
 def test_hand_counted_frames(program, fast):
-    """ISA.md 8: a known instruction sequence gives its hand-counted cycles and time; the
-    path taken (BAZ on the input) changes the count."""
+    """Hand count of cycles (docs/isa.md#cycles): a known instruction sequence gives its
+    hand-counted cycles and time; the path taken (BAZ on the input) changes the count."""
     counts, _, mem = fly_program(program, [3, 0], fast=fast)
     assert counts[0].tolist() == [list(PART1_SQUARE), list(PART2), [0] * N_COUNTERS]
     assert counts[1].tolist() == [list(PART1_ZERO), list(PART2), [0] * N_COUNTERS]
@@ -144,8 +144,8 @@ def test_hand_counted_frames(program, fast):
 
 
 def test_class_breakdown_from_the_profile(program):
-    """Per class (ISA.md 2): executions and time per frame from the per-address profile and
-    the class of the word at each address; the classes' times add up to the frames'."""
+    """Per class (docs/isa.md#classes): executions and time per frame from the per-address profile
+    and the class of the word at each address; the classes' times add up to the frames'."""
     counts, profile, mem = fly_program(program, [3, 0, 5, 0])
     rows = {r.mnemonic: r for r in tr.class_breakdown(profile, mem, DEFAULT_TIMING, 4)}
     assert {k: v.executions for k, v in rows.items()} == {
@@ -232,8 +232,8 @@ def test_frame_paths():
 ])
 def test_paths_of_real_flights(scenario, runs):
     """The paths of the kinematic scenarios (12 s): the 21-frame hold at start-up on the ground
-    and at each ground/air transition (KSS-SYSTEM.md), freeze frames, the return-to-ground
-    button; a frozen frame costs only the two programs' freeze tests and exits."""
+    and at each ground/air transition (docs/kss-system.md#ground-air-hold), freeze frames, the
+    return-to-ground button; a frozen frame costs only the two programs' freeze tests and exits."""
     report = tr.from_flight(harness.fly(scenario, 12.0, profile=True), DEFAULT_TIMING)
     assert [(k, len(list(g))) for k, g in itertools.groupby(report.paths)] == runs
     rows = {row["path"]: row for row in report.path_rows()}
@@ -438,8 +438,8 @@ def test_readme_excerpt_is_what_the_command_prints():
 
 def test_a_listing_on_standard_output_is_alone_there(tmp_path):
     """Defect: `kss747 timing --listing -` wrote the per-line profile and the report both to
-    standard output, one after the other; as for `fly` (README "Files"), stdout now holds the
-    file alone and the report goes to stderr."""
+    standard output, one after the other; as for `fly` (docs/reliability.md#outputs), stdout now
+    holds the file alone and the report goes to stderr."""
     result = CliRunner().invoke(main, ["timing", "--scenario", "rest", "--seconds", "0.8",
                                        "--listing", "-"])
     assert result.exit_code == 0, result.output

@@ -1,4 +1,4 @@
-"""The transcriptions reproduce every number Appendix B prints (issue 4).
+"""The transcriptions reproduce every number Appendix B prints (docs/sources.md#transcriptions).
 
 The printed object words, locations, flags, EQU/END values and symbol-table entries are
 extracted from the OCR text itself (``asm/original/baarspul-1975.txt`` via
@@ -103,9 +103,9 @@ def test_the_check_can_fail(tmp_path):
 
 
 def test_missing_page_fills_the_hole_exactly():
-    """The reconstructed lines 565-601 (KSS-SYSTEM.md): 22 words at 015B..0170, starting at the
-    label G03 that the printed symbol table and `BAN G03` point to, ending `STA BYDD`; the next
-    printed line (608, `MUL KY12`) keeps its printed location."""
+    """The reconstructed lines 565-601 (docs/kss-system.md#missing-page): 22 words at 015B..0170,
+    starting at the label G03 that the printed symbol table and `BAN G03` point to, ending `STA
+    BYDD`; the next printed line (608, `MUL KY12`) keeps its printed location."""
     part1 = ab.parse(SEED)[1]
     printed = part1.numbered()
     asm = assemble_file(ROOT / "asm" / "MAINMN1.asm")
@@ -164,8 +164,8 @@ def test_readme_tally_is_current(checked):
 
 
 def test_missing_page_computes_appendix_a(tmp_path):
-    """Run the reconstructed lines 580-601 on the machine (ISA.md v1 reference interpreter) with
-    random inputs: BYDD must be Appendix A eq. 6.7 scaled,
+    """Run the reconstructed lines 580-601 on the machine (the reference interpreter, docs/isa.md)
+    with random inputs: BYDD must be Appendix A eq. 6.7 scaled,
     BYDD = VBCD − KR28·VCSPB·VSNRB + KR12·BROLLM − KY10·BYDM − KY11·BYM with the Table 2 SI
     values KR28 = 1,25, KR12 = 0,625, KY10 = 1,750, KY11 = 1,4244 (word units, inputs small
     enough not to wrap). Bound: each MUL … SALD n / RCPY E keeps the floored high half

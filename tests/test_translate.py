@@ -1,7 +1,7 @@
-"""The block translator (``sigma2.translate``, ``blocks.py``, ``codegen.py``; issue 13 point 3:
-"without changing a single result"): translated flights leave the machine exactly as the
-interpreters do - random frame programs with inputs, handlers, faults and budgets that end
-inside a block, every instruction's arithmetic over many operands, self-modifying code,
+"""The block translator (``sigma2.translate``, ``blocks.py``, ``codegen.py``;
+docs/speed.md#translator: "without changing a single result"): translated flights leave the machine
+exactly as the interpreters do - random frame programs with inputs, handlers, faults and budgets
+that end inside a block, every instruction's arithmetic over many operands, self-modifying code,
 slices that end mid-flight, and the KSS flights themselves."""
 from __future__ import annotations
 
@@ -235,8 +235,9 @@ def test_machine_run_translated_agrees_with_the_reference(words, at, regs, ov, c
 
 
 def test_a_store_into_its_own_block_is_seen(monkeypatch):
-    """Self-modifying code (ISA.md 5: each word is fetched when executed): a block that
-    overwrites its own next word executes the new word, on every frame, as the reference."""
+    """Self-modifying code (docs/isa.md#fetch-from-memory: each word is fetched when executed): a
+    block that overwrites its own next word executes the new word, on every frame, as the
+    reference."""
     program = [page0(isa.OP_LDA, DATA), isa.memory_word(isa.OP_STA, 2, relative=True),
                isa.RESET_OV_WORD, page0(isa.OP_ADD, DATA + 1), page0(isa.OP_STA, DATA + 2)]
     inputs = np.array([DATA])

@@ -272,7 +272,8 @@ def test_code_after_a_handler_call_at_the_start_is_translated():
     program's input, say): discovery took the start's unwalked predecessor for a second
     escape word in a row ("data") and stopped there, so nothing was translated and the whole
     flight crawled through the interpreter one instruction per call. The code after the
-    handler call (a leader, ISA.md 6) is found and flown as the reference flies it."""
+    handler call (a leader, docs/isa.md#direct-handlers) is found and flown as the reference flies
+    it."""
     program = [isa.direct_word("WD", 0x42), page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1),
                isa.branch_word("BNO", 2), isa.RESET_OV_WORD, page0(isa.OP_STA, DATA + 2)]
     m = machine_with(program, [])
@@ -393,9 +394,9 @@ def test_adversarial_flights_agree_with_the_reference(seed, slice_size, after):
 
 def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch):
     """A frame program that rewrites one of its own instructions every frame (IM walks the
-    address of an LDA, ISA.md 5) and calls a handler every frame (each call goes back to
-    Python, and the next compiled call looked for a translation whose words all hold): every
-    frame compiled a new translation (100 frames: 100 compiles, 9 s). The rewritten word is
+    address of an LDA, docs/isa.md#fetch-from-memory) and calls a handler every frame (each call
+    goes back to Python, and the next compiled call looked for a translation whose words all hold):
+    every frame compiled a new translation (100 frames: 100 compiles, 9 s). The rewritten word is
     left to the interpreter after the first miss: two translations, and the flight is the
     reference's."""
     translations = made(monkeypatch)
@@ -433,16 +434,17 @@ def test_a_program_replaced_after_a_long_flight_is_translated_whole(monkeypatch)
 # ------------------------------------------------------------------ stale blocks
 PLANTED = [page0(isa.OP_ADD, DATA + 3), page0(isa.OP_SUB, DATA + 3), page0(isa.OP_LDA, DATA + 4),
            isa.shift_word("SALS", 3), page0(isa.OP_AND, DATA + 3), page0(isa.OP_LDA, DATA + 2)]
-"""Instruction words planted into the code, one per frame (ISA.md 5: fetched when executed)."""
+"""Instruction words planted into the code, one per frame (docs/isa.md#fetch-from-memory: fetched
+when executed)."""
 
 
 @pytest.mark.parametrize("mode", ["indexed", "indirect", "based"])
 @pytest.mark.parametrize("where", ["own block", "next block"])
 def test_a_computed_store_into_code_is_seen(mode, where):
     """A store whose address is computed at run time (X1-indexed, through a pointer, X2-based:
-    ISA.md 3) plants a new instruction into the code, two words on, in the storing block or
-    in the next one: the planted word runs, in every frame, as on the reference. (Neither
-    this test file's other flights nor test_translate.py failed with the run-time
+    docs/isa.md#effective-address) plants a new instruction into the code, two words on, in the
+    storing block or in the next one: the planted word runs, in every frame, as on the reference.
+    (Neither this test file's other flights nor test_translate.py failed with the run-time
     ``block_at`` lookup of such stores removed from codegen.)"""
     target = CODE + 4
     store = {"indexed": isa.memory_word(isa.OP_STA, 0, indexed=True),
@@ -469,10 +471,10 @@ def test_an_input_word_into_code_is_seen_in_one_call():
 
 def test_an_interpreted_store_into_a_translated_block_is_seen():
     """A store the interpreter executes (reached mid-block through a jump table that the
-    frame's inputs re-point after discovery, ISA.md 3) plants an instruction into a word of a
-    later translated block, within one compiled call: that block runs the planted word, as on
-    the reference. (No other test failed with the recheck after interpreted stores removed
-    from ``_fly``.)"""
+    frame's inputs re-point after discovery, docs/isa.md#effective-address) plants an instruction
+    into a word of a later translated block, within one compiled call: that block runs the planted
+    word, as on the reference. (No other test failed with the recheck after interpreted stores
+    removed from ``_fly``.)"""
     program = [page0(isa.OP_LDA, DATA), page0(isa.OP_B, DATA + 6, indirect=True),
                isa.RESET_OV_WORD, isa.memory_word(isa.OP_STA, 3, relative=True),
                isa.branch_word("BNO", 1), isa.RESET_OV_WORD, page0(isa.OP_LDA, DATA + 2),
@@ -501,9 +503,9 @@ def test_inputs_into_code_after_an_interpreted_frame_end_are_seen():
 @pytest.mark.parametrize("transfer", ["B *pointer", "RCPY L,P"])
 def test_a_computed_transfer_onto_the_end_ends_the_frame(transfer):
     """A frame ends when P reaches its end address (frames.py), also when a computed transfer
-    (a jump through a pointer, a COPY into P: ISA.md 3, 4.2) puts it there and translated code
-    follows the end address: that code must not run in the frame. (No test failed with the
-    end check after computed transfers removed from codegen.)"""
+    (a jump through a pointer, a COPY into P: docs/isa.md#effective-address) puts it there and
+    translated code follows the end address: that code must not run in the frame. (No test failed
+    with the end check after computed transfers removed from codegen.)"""
     end = CODE + 4
     jump = (page0(isa.OP_B, DATA + 6, indirect=True) if transfer == "B *pointer"
             else isa.copy_word(RCPY, isa.P, isa.L))

@@ -1,4 +1,5 @@
-"""kss747.variables: the variable map, SI <-> word conversion, input ranges (issue 9 point 3)."""
+"""kss747.variables: the variable map, SI <-> word conversion, input ranges
+(docs/kss-system.md#input-ranges)."""
 from __future__ import annotations
 
 import numpy as np
@@ -15,7 +16,7 @@ def test_every_input_symbol_of_the_scenario_interface_has_an_entry():
 
 
 @pytest.mark.parametrize("symbol, scale", [
-    # KSS-SYSTEM.md variable table = Appendix A scale factors
+    # docs/kss-system.md#variable-table = Appendix A scale factors
     ("MFXWB", 1.748), ("MFYWB", 2.0), ("MFZWB", 6.0), ("VPR", 1.0), ("VHR", 1.0), ("VRR", 2.0),
     ("VPRD", 2.0), ("VHRD", 2.0), ("VRRD", 4.0), ("UWD", 10.0), ("VWD", 8.0), ("WWD", 40.0),
     ("MXC", 11.3952), ("MZC", 49.854), ("MROLLC", 1.0), ("BXDD", 10.0), ("BXDM", 10.0),
@@ -26,8 +27,9 @@ def test_scales_are_appendix_a(symbol, scale):
 
 
 def test_half_scale_roll_cue_is_recorded_as_programmed():
-    """KSS-SYSTEM.md: SROLLDD = BROLLDD + MROLLDD adds a scale-4 word to a scale-2 word and is
-    used at scale 2 (KR20 = 0.044 * 2, Appendix A); likewise SROLLDM at scale 1."""
+    """Half-scale roll cue (docs/kss-system.md#half-scale-roll): SROLLDD = BROLLDD + MROLLDD adds a
+    scale-4 word to a scale-2 word and is used at scale 2 (KR20 = 0.044 * 2, Appendix A); likewise
+    SROLLDM at scale 1."""
     assert V.variable("SROLLDD").scale == V.variable("BROLLDD").scale == 2.0
     assert V.variable("MROLLDD").scale == 4.0
     assert V.variable("SROLLDM").scale == V.variable("BROLLDM").scale == 1.0
@@ -52,8 +54,8 @@ def test_low_half_is_unsigned():
 
 
 def test_out_of_range_input_is_reported_never_wrapped():
-    """Issue 9 point 3: an input that does not fit its word is refused, naming the symbol,
-    the first frame, the value and the range."""
+    """Input ranges, refused not wrapped (docs/kss-system.md#input-ranges): an input that does not
+    fit its word is refused, naming the symbol, the first frame, the value and the range."""
     with pytest.raises(V.InputRangeError) as err:
         V.to_words("VRR", [0.0, 1.0, 2.5, 3.0])
     e = err.value
@@ -98,7 +100,8 @@ def test_unknown_symbol_is_a_typed_error():
 
 def test_every_variable_is_a_word_of_the_linked_image():
     """Addresses come from the link, never typed: every entry resolves, no two share a word,
-    and the symbols named in KSS-SYSTEM.md's table sit where the listings prove them."""
+    and the symbols named in the table of docs/kss-system.md#variable-table sit where the listings
+    prove them."""
     from kss747.harness import build_image
     symbols = build_image().symbols
     addresses = [V.address(s, symbols) for s in V.VARIABLES]
@@ -119,7 +122,7 @@ def test_discrete_masks_are_the_listing_constants():
 
 
 def test_program_limits_follow_from_the_assembled_kscale_constants():
-    """KSS-SYSTEM.md input ranges: LOOP1's MUL KSCALE,1 / SALD 3 wraps beyond |F_x/W| ~ 1.02 g,
+    """docs/kss-system.md#input-ranges: LOOP1's MUL KSCALE,1 / SALD 3 wraps beyond |F_x/W| ~ 1.02 g,
     |F_y/W| ~ 0.815 g, |F_z/W| ~ 4.08 g; derived from the image, and each bound is the last
     word whose product * 8 still fits 32 bits."""
     from kss747.harness import build_image

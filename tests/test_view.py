@@ -1,6 +1,6 @@
 """``kss747 view``: the page of a saved flight holds every frame of what it shows (the program's
 words exactly, the rest as float32), fetches nothing, stays under 10 MB for a flight-hour, and
-every bad input is one ``Error:`` line with nothing written (issue 24 point 7). The page in a
+every bad input is one ``Error:`` line with nothing written (docs/view.md). The page in a
 browser: ``tests/test_view_browser.py``."""
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from kss747.cli import main
 from kss747.view import channels, flightfile, packing, page_data, page_html, read_flight
 
 SIZE_BOUND = 10 * 2**20
-"""bytes: the largest page of a flight-hour (issue 24: under 10 MB)."""
+"""bytes: the largest page of a flight-hour (docs/view.md: under 10 MB)."""
 
 
 def view(*args):
@@ -29,7 +29,7 @@ def view(*args):
 
 def saved_flight(path, scenario="aileron-step", seconds=20.0, achieved_motion=False):
     """A flight as ``kss747 fly --out`` saves it; without ``achieved_motion`` its ``achieved_``
-    arrays left out (a file of ``fly`` before issue 22, or of another tool)."""
+    arrays left out (a file of an older ``fly``, or of another tool)."""
     path.write_bytes(harness.npz_bytes(harness.fly(scenario, seconds)))
     if not achieved_motion:
         a = arrays(path)
@@ -137,7 +137,8 @@ def test_achieved_motion_is_shown_beside_the_commanded(flight_file, tmp_path):
 
 
 def test_a_flown_file_shows_the_achieved_motion_of_its_flight(tmp_path):
-    """``kss747 fly --out`` saves the achieved motion (issue 22): the page shows it."""
+    """``kss747 fly --out`` saves the achieved motion (docs/motion-base.md#achieved): the page shows
+    it."""
     path = saved_flight(tmp_path / "flown.npz", "aileron-step", 5.0, achieved_motion=True)
     data = page_data(read_flight(str(path)), "flown.npz")
     assert data["info"]["achieved"]

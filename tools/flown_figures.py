@@ -1,4 +1,5 @@
-"""The figures of README "The aircraft": the ranges table and the flown scenarios table.
+"""The figures of docs/scenarios.md#the-aircraft-kss747aircraft: the ranges table and the flown
+scenarios table.
 
     python tools/flown_figures.py     (each scenario flown afresh, no cache)
 """

@@ -1,11 +1,11 @@
 """Write ``asm/reconstructed/LOOKY.asm``: the reconstructed sine/cosine routines and their tables.
 
-The 1975 routine is lost (KSS-SYSTEM.md); ours interpolates linearly in a full-wave table of
-512 intervals of 128 argument steps. For interval i (phase u = 128 i + r, r = 0..127) the routine
-returns ``VALUE[i] + floor(SLOPE[i] * r / 256)`` (the MUL of r/128 as a B0 fraction by SLOPE and
-the high half E). The integers VALUE[i], SLOPE[i] are chosen per interval by exhaustive search
-near the chord (value within 3 LSB, slope within 12 of twice the chord rise): the smallest
-maximum error against round(32768 sin), then the smallest sum of squares, then the smallest
+The 1975 routine is lost (docs/kss-system.md#reconstructed); ours interpolates linearly in a
+full-wave table of 512 intervals of 128 argument steps. For interval i (phase u = 128 i + r, r =
+0..127) the routine returns ``VALUE[i] + floor(SLOPE[i] * r / 256)`` (the MUL of r/128 as a B0
+fraction by SLOPE and the high half E). The integers VALUE[i], SLOPE[i] are chosen per interval by
+exhaustive search near the chord (value within 3 LSB, slope within 12 of twice the chord rise): the
+smallest maximum error against round(32768 sin), then the smallest sum of squares, then the smallest
 maximum error against the unrounded sine. Indices 512..639 repeat 0..127, so that the cosine
 reads the same tables 128 entries (a quarter wave) further on.
 
@@ -69,12 +69,13 @@ HEADER = """\
 * ====================================================================
 * LOOKY -- RECONSTRUCTION, NOT 1975 CODE.
 * THE SINE AND COSINE ROUTINES OF THE KSS SYSTEM ARE LOST; ONLY THEIR
-* USE IN MAINMN2 SURVIVES. WHAT THE LISTING PROVES (KSS-SYSTEM.MD):
+* USE IN MAINMN2 SURVIVES. WHAT THE LISTING PROVES
+* (docs/kss-system.md#looky):
 *   ENTRY CELLS  'B *LOOKYSIN' = 44E8, 'B *LOOKYCOS' = 44E9 (P2 74,83,
 *                100,106,339,346): PAGE-ZERO CELLS 00E8/00E9 HOLD THE
 *                ENTRY ADDRESSES (FILLED BY THE EXECUTIVE, EXEC.ASM).
 *   CALL         'RCPYI P,L' THEN 'B *LOOKYSIN': L = RETURN ADDRESS
-*                (ISA.MD 4.2, 5); WE RETURN BY 'RCPY L,P'.
+*                (docs/isa.md#copy-reads-p); WE RETURN BY 'RCPY L,P'.
 *   ARGUMENT     A = ANGLE/PI, B0 (X'8000' = -PI): THE CALLER MULTIPLIES
 *                BY KR24/KP25/KJ9 'SCALING FOR SINE/COS' AND COPIES E.
 *   RESULT       A = SIN OR COS, B0 (X'7FFF' = +1: CPITCHSM ETC. START
@@ -89,7 +90,7 @@ HEADER = """\
 * MINIMIZE THE ERROR AGAINST ROUND(32768 SIN); THE TABLES ARE WRITTEN
 * BY TOOLS/LOOKY_TABLE.PY (DO NOT EDIT THEM BY HAND). INDICES 512-639
 * REPEAT 0-127: THE COSINE READS THE SAME TABLES A QUARTER WAVE ON.
-* ERRORS AND INSTRUCTION COUNTS: TESTS/TEST_LOOKY.PY, README.
+* ERRORS AND INSTRUCTION COUNTS: TESTS/TEST_LOOKY.PY, DOCS/SOURCES.MD.
 * ====================================================================
          DEF    SINE,COSINE
 LOOKY    CSECT

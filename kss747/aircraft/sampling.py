@@ -18,7 +18,7 @@ The sampling rule (the 1975 flight program itself ran at 20 Hz, once per 50 ms f
   body force rotated with the mean alpha and beta; the pilot-station cues (``station``) are
   the rigid-body transform of the frame-mean c.g. specific force, rates and accelerations.
 
-The program's input terms (Appendix A, section 4; KSS-SYSTEM.md variable table):
+The program's input terms (Appendix A, section 4; docs/kss-system.md#variable-table):
 - MFXWB, MFYWB, MFZWB: total force / gross weight (g), in wind axes off ground (eq. 3.1
   inverted: F_w = R(alpha, beta)^T F_b) and body axes on ground. The total force includes the
   weight (eqs. 4.1-4.3: F_z g/W = w' - qu + pv, zero at rest): JSBSim's ``forces/fb?-total``

@@ -32,7 +32,7 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
         raise click.UsageError("--workers is for local runs; a Dask cluster has its own")
     plan = sweep.load_spec(spec)
     inputs = [spec, *catalog.scenario_files(dict.fromkeys(r.scenario for r in plan.runs))]
-    with outputs({"--out": out or "-"}, inputs) as files:     # README "Files": - is stdout
+    with outputs({"--out": out or "-"}, inputs) as files:  # -: stdout, docs/reliability.md#outputs
         if not files.to_stdout:
             sweep.check_table_path(out)
         where = (f"the Dask cluster at {address}" if address else

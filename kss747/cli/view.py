@@ -18,7 +18,7 @@ def view_cmd(flight: str, out: str | None) -> None:
     """Write one self-contained HTML page of the saved flight FLIGHT (kss747 fly --out): the
     motion base in 3-D, animated, beside the time histories and the limit violations."""
     out = out or str(Path(flight).with_suffix(".html"))
-    with outputs({"--out": out}, [flight]) as files:      # README "Files": - is stdout
+    with outputs({"--out": out}, [flight]) as files:  # -: stdout, docs/reliability.md#outputs
         files.write(out, view.page_html(view.read_flight(flight)))
         files.commit()
     written(None if files.to_stdout else out, what="page written to")

@@ -1,6 +1,6 @@
 """Batch sweeps: scenarios x variants flown on every core or on a Dask cluster, one table.
 
-A spec (TOML or JSON, the README's "Sweeps" section) names scenarios and variants;
+A spec (TOML or JSON, docs/sweeps.md) names scenarios and variants;
 ``load_spec`` checks it and expands it into ``Run`` records (plain, picklable data: ``spec``).
 ``fly_run`` flies one run and returns its metrics as one table row, or the row of its error
 (``metrics``; the constants a variant patches: ``constants``). ``run_sweep`` runs them all in

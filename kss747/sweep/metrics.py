@@ -9,8 +9,9 @@ cab's achieved motion (``cues.flight_cab``: the base driven by MOTOUT's words) a
 ``cmd_``, of the commanded one (``cues.cab``: the program's MXMDD.. and the body rates of its
 attitude), against the aircraft's at the program's pilot station (``fx_station``.., ``p q r``);
 ``kss747.cues`` says how each is formed. The spec's ``[cues]`` columns are
-``kss747.cue_columns``. A scenario file need not hold those aircraft channels (README "The
-scenarios"): a cue whose channel the history lacks has no error columns (None, an empty cell).
+``kss747.cue_columns``. A scenario file need not hold those aircraft channels
+(docs/scenarios.md#files): a cue whose channel the history lacks has no error columns
+(None, an empty cell).
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The sweep spec (README "Sweeps"): a TOML or JSON file, checked and expanded into ``Run``s.
+"""The sweep spec (docs/sweeps.md): a TOML or JSON file, checked and expanded into ``Run``s.
 
 ``load_spec`` refuses a bad spec with one ``SpecError`` naming the file and the key
 (``variants[1].constants.KX1[0]``), before any run, in this order:

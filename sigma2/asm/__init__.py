@@ -1,4 +1,5 @@
-"""Assembler and linker for the 1975 Sigma 2 dialect of the KSS B-747 listings (ISA.md 9).
+"""Assembler and linker for the 1975 Sigma 2 dialect of the KSS B-747 listings
+(docs/isa.md#assembler).
 
 ``assemble_file(path, xref=load_xrefs([...])[0])`` assembles one source file (against X-REF
 files) and returns an ``Assembly`` (words, symbols, listing data, and every located error found);

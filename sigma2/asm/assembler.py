@@ -1,4 +1,4 @@
-"""The two-pass assembler of the 1975 Sigma 2 dialect (ISA.md 9).
+"""The two-pass assembler of the 1975 Sigma 2 dialect (docs/isa.md#assembler).
 
 A source line is a card: columns 1-72 hold the statement, columns 73-80 the sequence field
 (ignored by the assembly; ASCII digits there are the line number the listing prints; anything

@@ -1,4 +1,4 @@
-"""``DEC`` constants: decimal fractions with an E exponent and a B binary scale (ISA.md 9).
+"""``DEC`` constants: decimal fractions with an E exponent and a B binary scale (docs/isa.md#dec).
 
 ``DEC xEeBn`` assembles round-to-nearest(x · 10^e · 2^(15+n)) as a 16-bit two's-complement word,
 ties away from zero [A: dec-ties]; e.g. ``DEC 1E-1B1`` → 199A, ``DEC -03E-2B3`` → E148,

@@ -1,5 +1,5 @@
-"""The directives and instructions of the dialect, statement by statement (ISA.md 9): what
-pass 1 does with each (``PASS1``: sections, locations, labels, EQU, REF/DEF) and what pass 2
+"""The directives and instructions of the dialect, statement by statement (docs/isa.md#assembler):
+what pass 1 does with each (``PASS1``: sections, locations, labels, EQU, REF/DEF) and what pass 2
 makes of it (``PASS2``, ``instruction``: the words). Each handler takes the passes' state
 (``passes.PassState``) and one ``Statement``; an error is raised located (``p.error``)."""
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Operand fields of instructions encoded into words, with the 1975 address-mode choice.
 
-Memory reference ``[*]address[,x[,b]]`` (ISA.md 3, 9). Without a b tag the assembler picks the
-first mode that reaches the address:
+Memory reference ``[*]address[,x[,b]]`` (docs/isa.md#mode-choice). Without a b tag the assembler
+picks the first mode that reaches the address:
 1. page zero (R=0 S=0) for an absolute address ≤ X'FF', even when P-relative would reach;
 2. P-relative (R=1) when the address and ``$`` are in the same section (both relocatable, or
    both absolute) and the distance is −256..+255;
@@ -165,7 +165,7 @@ def encode_shift(bits: int, field: Field, ctx: Context) -> int:
 
 
 def encode_smp(bits: int, field: Field, ctx: Context) -> int:
-    """``SMP register,count`` (ISA.md 6 [D]): count 0..7; ``SMP Z,0`` would be ``RD X'80'``."""
+    """``SMP register,count`` (docs/isa.md#smp): count 0..7; ``SMP Z,0`` would be ``RD X'80'``."""
     tokens = tokenize(field, ctx.error)
     parts = split_commas(tokens, field)
     if len(parts) != 2:

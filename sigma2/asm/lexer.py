@@ -14,7 +14,8 @@ SYMBOL_CHARS = "A-Za-z0-9$@#:_&"
 """Characters of a symbol: letters, digits and the specials of the Extended Symbol set; ``&`` is
 one because the listing names a mask ``BIT4&8``."""
 SIGNIFICANT = 8
-"""Symbols have 8 significant characters (ISA.md 9: ``B TRANSFORM`` resolves ``TRANSFOR``)."""
+"""Symbols have 8 significant characters (docs/isa.md#symbols-8: ``B TRANSFORM`` resolves
+``TRANSFOR``)."""
 
 MAX_NUMBER = 0xFFFF
 """The largest decimal number in an operand (as ``X'FFFF'`` is the largest hex one)."""

@@ -331,7 +331,7 @@ def draft_reason(root: Path, d: Diff, assemblies: dict, comparisons: list[Compar
                                 f"{cmp.part} line {other.line}")
         mn = st.line.mnemonic.text
         if mn == "DEC":
-            return f"{g}; {text} = {d.assembled} (ISA.md 9 rounding)"
+            return f"{g}; {text} = {d.assembled} (DEC rounding, docs/isa.md#dec)"
         target = isa.relative_target(dec, st.loc)
         if dec.kind in (isa.KIND_MEMORY, isa.KIND_JUMP) and dec.r:
             sec = st.words[0].section
@@ -346,7 +346,7 @@ def draft_reason(root: Path, d: Diff, assemblies: dict, comparisons: list[Compar
             return f"{g}; {text} addresses page zero {dec.d:02X}"
         if dec.kind == isa.KIND_BRANCH:
             return f"{g}; {text} branches to {target:04X}"
-        return f"{g}; {text} encodes {d.assembled} (ISA.md 4)"
+        return f"{g}; {text} encodes {d.assembled} (docs/isa.md#classes)"
     return g
 
 

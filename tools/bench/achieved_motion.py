@@ -1,7 +1,7 @@
-"""Benchmark: the work ``fly`` adds for the base (issue 22 point 3): ``kss747.achieved.of_words``
-(the actuator words to lengths, the six actuators integrated with their limits, the forward
-kinematics, twist, specific force and rates of every frame) on a flight-hour of the fixed
-kinematic scenario ``aileron-step`` (72,000 frames, flown once beforehand).
+"""Benchmark: the work ``fly`` adds for the base (docs/motion-base.md#achieved):
+``kss747.achieved.of_words`` (the actuator words to lengths, the six actuators integrated with their
+limits, the forward kinematics, twist, specific force and rates of every frame) on a flight-hour of
+the fixed kinematic scenario ``aileron-step`` (72,000 frames, flown once beforehand).
 
     python tools/bench/achieved_motion.py [--seconds 3600] [--repeats 5]
 

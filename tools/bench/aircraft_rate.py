@@ -7,7 +7,7 @@ Flies each scenario's 120 Hz record (``flown.fly_raw``) twice, at the model's 12
 N steps), and compares the 20 Hz histories: per program input and aircraft cue the RMS and
 peak of the 120 Hz flight, the RMS and peak of the difference, and the lower rate's own peak;
 and the ground phases (the times on_ground changes, the first frame at rest). A study tool:
-the product flies at 120 Hz (README, "The aircraft's speed").
+the product flies at 120 Hz (docs/scenarios.md#aircraft-speed).
 """
 from __future__ import annotations
 

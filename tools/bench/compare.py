@@ -1,4 +1,5 @@
-"""Benchmark: ``kss747 compare --scenario all`` at the default length (issue 11: under a minute).
+"""Benchmark: ``kss747 compare --scenario all`` at the default length (docs/regression.md#run-time:
+under a minute).
 
 Times each part of one scenario's comparison (the emulator's flight with its input words,
 as-programmed model, as-written model, bounds) and the whole of every named scenario, after one

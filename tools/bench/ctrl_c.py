@@ -1,4 +1,5 @@
-"""Ctrl-C of every kss747 command, timed (README "Reliability"): how long from SIGINT to exit.
+"""Ctrl-C of every kss747 command, timed (docs/reliability.md#interrupts): how long from SIGINT to
+exit.
 
     python tools/bench/ctrl_c.py [--repeat 3] [--after 5]
 
@@ -26,7 +27,7 @@ import psutil
 
 SWEEP = ("seconds = 600\nscenarios = [\"turbulence\"]\n[turbulence]\nseverity = [3, 4]\n"
          f"seed = {list(range(1, 31))}\n")
-"""Issue 19's reproducer: 60 turbulence runs of 600 s."""
+"""The reproducer of docs/reliability.md#worker-processes: 60 turbulence runs of 600 s."""
 
 
 def commands(spec: str, out: str) -> dict[str, list[str]]:

@@ -1,4 +1,4 @@
-"""Benchmark: assembling N chained forward EQUs (issue 14 point 9: they were quadratic).
+"""Benchmark: assembling N chained forward EQUs (docs/assembler.md#equ: they were quadratic).
 
 ``python tools/bench/equ_chain.py [N ...]`` assembles, for each N (default 1000 4000 16000),
 ``S0 EQU S1+1``, ``S1 EQU S2+1``, ..., ``S<N> EQU 1``: every EQU refers forward, so pass 1

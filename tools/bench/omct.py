@@ -1,4 +1,4 @@
-"""Benchmark: ``kss747 omct`` (issue 23: the ten tests on the models under 30 s).
+"""Benchmark: ``kss747 omct`` (docs/cues.md#omct-run-time: the ten tests on the models under 30 s).
 
 Runs the whole command in a fresh process ``--repeats`` times (tables, JSON and the ten Bode
 plots, as a user would: imports, image, numba's cached code included) and prints the median
