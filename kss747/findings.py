@@ -1,5 +1,4 @@
-"""Three measured findings of docs/DEVIATIONS.md (docs/DEVIATIONS.md#findings), each from the three
-models.
+"""Three measured findings (docs/DEVIATIONS.md#findings), each from the three models.
 
 - ``lateral_cue``: the wrong-way lateral cue of ``aileron-step`` (the cab's specific force y,
   ``harness.cab_specific_force``, over 1-6 s, while the aircraft rolls): the program (emulator),

@@ -1,4 +1,4 @@
-"""Flights a 1975 Boeing 747 would fly (docs/scenarios.md#the-aircraft-kss747aircraft) (loading,
+"""Flights a 1975 Boeing 747 would fly (docs/scenarios.md#the-aircraft-kss747aircraft: loading,
 pilots, station cues, the variant).
 
 Rules checked: each scenario's cited gross weight, c.g. and inertia (``loading``) are what
