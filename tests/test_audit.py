@@ -1,4 +1,4 @@
-"""The fixed-point audit (issue 25): OV and shift-loss events per address counted alike by every
+"""The fixed-point audit (docs/fixed-point-audit.md): OV and shift-loss events per address counted alike by every
 engine that counts, classified by the one rule of ``kss747.audit.overflow``, a planted
 constant's overflow named at its listing line, the headroom and quantisation tables, and
 ``kss747 audit`` (JSON shape, the annotated listing, bad input)."""
@@ -111,8 +111,8 @@ def test_a_planted_constant_overflows_and_the_audit_names_its_line(planted):
     assert cols["first_value_overflow"].startswith(f"{a.value_overflows[0].address:04X} ")
 
 
-def test_the_image_as_built_has_no_value_overflow_and_the_issue_s_addresses():
-    """Zero is a result to show; the issue's measurement (20 s, an independent CPU): about 100
+def test_the_image_as_built_has_no_value_overflow_and_the_measured_addresses():
+    """Zero is a result to show; a measurement on an independent CPU (20 s): about 100
     OV per address at 25 addresses of MAINMN1/2 in aileron-step, e.g. 206D 2074 212F 247F
     2523."""
     a = audit.audit("aileron-step", 20.0)
@@ -167,7 +167,7 @@ def test_quantisation_is_the_comparison_s_error_attributed_to_its_lines(planted)
     assert set(a.quantisation) == set(c.rows)
 
 
-def test_json_has_the_issue_s_shape_and_every_address():
+def test_json_has_the_documented_shape_and_every_address():
     result = kss747("--scenario", "aileron-step", "--seconds", "3", "--json")
     assert result.exit_code == 0, result.output
     out = json.loads(result.output)
@@ -230,13 +230,15 @@ def test_a_flight_without_the_profile_cannot_be_audited():
                                          (1, ["--scenario", "turbulence", "--param",
                                               "severity=6"])])
 def test_readme_excerpts_are_what_the_command_prints(block, args):
-    """README 'The fixed-point audit': every line of the takeoff's and the severe-turbulence
-    flight's excerpt is a line of ``kss747 audit`` (60 s)."""
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    """README "The fixed-point audit" and docs/fixed-point-audit.md#takeoff: every line of the
+    takeoff's and the severe-turbulence flight's excerpts is a line of ``kss747 audit`` (60 s)."""
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text()
     section = readme.split("\n## The fixed-point audit (`kss747 audit`)")[1].split("\n## ")[0]
-    excerpt = section.split("```\n")[1 + 2 * block].split("```")[0]
+    page = (root / "docs" / "fixed-point-audit.md").read_text().split('<a id="takeoff">')[1]
+    shown = [line for text in (section, page)
+             for line in text.split("```\n")[1 + 2 * block].split("```")[0].splitlines()]
     result = kss747(*args)
     assert result.exit_code == 0, result.output
     printed = set(result.output.splitlines())
-    shown = [line for line in excerpt.splitlines() if line.strip() != "..."]
-    assert len(shown) >= 4 and [line for line in shown if line not in printed] == []
+    assert len(shown) >= 6 and [line for line in shown if line not in printed] == []

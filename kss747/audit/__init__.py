@@ -1,5 +1,5 @@
 """The fixed-point audit of a flight: headroom, overflow and quantisation of every variable and
-listing line (``kss747 audit``; README "The fixed-point audit").
+listing line (``kss747 audit``; docs/fixed-point-audit.md).
 
 ``audit(scenario, seconds)`` flies the scenario with the per-address profile
 (``harness.fly(profile=True)``: the compiled interpreter, which counts ``Machine.events`` as
