@@ -1,7 +1,7 @@
-"""The fixed-point audit (docs/fixed-point-audit.md): OV and shift-loss events per address counted alike by every
-engine that counts, classified by the one rule of ``kss747.audit.overflow``, a planted
-constant's overflow named at its listing line, the headroom and quantisation tables, and
-``kss747 audit`` (JSON shape, the annotated listing, bad input)."""
+"""The fixed-point audit (docs/fixed-point-audit.md): OV and shift-loss events per address
+counted alike by every engine that counts, classified by the one rule of
+``kss747.audit.overflow``, a planted constant's overflow named at its listing line, the headroom
+and quantisation tables, and ``kss747 audit`` (JSON shape, the annotated listing, bad input)."""
 from __future__ import annotations
 
 import json
@@ -230,7 +230,7 @@ def test_a_flight_without_the_profile_cannot_be_audited():
                                          (1, ["--scenario", "turbulence", "--param",
                                               "severity=6"])])
 def test_readme_excerpts_are_what_the_command_prints(block, args):
-    """README "The fixed-point audit" and docs/fixed-point-audit.md#takeoff: every line of the
+    """The README's section on the audit and docs/fixed-point-audit.md#takeoff: every line of the
     takeoff's and the severe-turbulence flight's excerpts is a line of ``kss747 audit`` (60 s)."""
     root = Path(__file__).resolve().parents[1]
     readme = (root / "README.md").read_text()
