@@ -1,4 +1,5 @@
-"""The ``kss747`` command: ``fly | platform | view | timing | compare | sweep | omct | cache``.
+"""The ``kss747`` command: ``fly | platform | view | timing | compare | audit | sweep | omct |
+cache``.
 
 The group and its Ctrl-C rule live here; each command in its own module of this package
 (``kss747/cli/fly.py`` ...), what they share in ``kss747/cli/common.py``. Only this package
@@ -11,7 +12,7 @@ import threading
 import click
 
 from kss747 import interrupts
-from kss747.cli import cache, compare, fly, omct, platform, sweep, timing, view
+from kss747.cli import audit, cache, compare, fly, omct, platform, sweep, timing, view
 from kss747.cli.common import fails_cleanly, outputs
 from kss747.cli.fly import DEFAULT_SECONDS
 from kss747.cli.summary import ENGINES, format_summary
@@ -56,5 +57,6 @@ def main() -> None:
     one_line_warnings()          # a refused cache: one line on stderr
 
 for _command in (fly.fly_cmd, platform.platform_cmd, view.view_cmd, timing.timing_cmd,
-                 compare.compare_cmd, sweep.sweep_cmd, omct.omct_cmd, cache.cache_cmd):
+                 compare.compare_cmd, audit.audit_cmd, sweep.sweep_cmd, omct.omct_cmd,
+                 cache.cache_cmd):
     main.add_command(_command)
