@@ -15,7 +15,7 @@ from kss747.frame import FRAME_S
 from kss747.outputs import OutputSet
 from kss747.scenarios import MAX_SECONDS
 from sigma2.errors import Sigma2Error, UsageError, one_line_warnings
-from sigma2.options import Count, Real
+from sigma2.options import Count, Real, Span
 from sigma2.text import printable
 
 DEFAULT_SECONDS = 60.0
@@ -132,6 +132,23 @@ PARAM = click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
                      help="Set a parameter of the scenario (repeat for several; kss747 fly "
                           "--list shows each scenario's, with its default and values).")
 """The scenario parameters of ``fly``, ``timing`` and ``compare`` (``_configured``)."""
+WINDOW = click.option("--window", type=Span(0.0, MAX_SECONDS, "s"), default=None,
+                      metavar="T0:T1", help="Draw the plot from T0 to T1 s of the flight "
+                                            "(e.g. 0.5:6) [default: all of it].")
+"""The time window of the ``fly`` and ``compare`` plots (``_window``)."""
+
+
+def _window(ctx: click.Context, window, plot, seconds: float):
+    """``window`` (t0, t1) s checked before any run: it needs a plot and must lie within the
+    ``seconds`` flown (usage errors, exit status 2)."""
+    if window is None:
+        return None
+    if not plot:
+        raise click.UsageError("--window is the time window of a plot: give --plot too", ctx)
+    if window[1] > seconds:
+        raise click.BadParameter(f"{window[0]:g}:{window[1]:g} ends after the flight's "
+                                 f"{seconds:g} s", ctx=ctx, param_hint="'--window'")
+    return window
 
 
 def _configured(ctx: click.Context, scenario, params: tuple[str, ...]):
@@ -155,7 +172,11 @@ def _configured(ctx: click.Context, scenario, params: tuple[str, ...]):
 @click.option("--out", type=click.Path(dir_okay=False), help="Save the flight (.npz).")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="Save it as CSV.")
 @click.option("--plot", type=click.Path(dir_okay=False),
-              help="Draw the Fig. 1-style figure (format from the suffix, e.g. .png).")
+              help="Draw the flight's figure (format from the suffix, e.g. .png).")
+@WINDOW
+@click.option("--layout", type=click.Choice(("full", "fig1")), default="full",
+              show_default=True, help="The plot: every axis, or the report's Fig. 1 (bank, "
+                                      "roll rate, roll acceleration) with the roll limits.")
 @click.option("--reference", is_flag=True, help="Run the reference interpreter (cpu.py).")
 @click.option("--saturate", is_flag=True,
               help="Clip inputs outside their word's range and report the frames "
@@ -168,11 +189,11 @@ def _configured(ctx: click.Context, scenario, params: tuple[str, ...]):
 @fails_cleanly
 @shows_aircraft_progress
 def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
-            out: str | None, csv_path: str | None, plot: str | None, reference: bool,
-            saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
+            out: str | None, csv_path: str | None, plot: str | None, window, layout: str,
+            reference: bool, saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
     """Fly the main job: MAINMN1 then MAINMN2 (1975) every 50 ms frame on the emulated
     Sigma 2, fed by a scenario, the six commands turned into leg lengths."""
-    from kss747 import catalog, harness, plots, scenario_params
+    from kss747 import catalog, flight_plots, harness, plots, scenario_params
     from kss747.scenarios import check_seconds
 
     scenario = catalog.get(catalog.DEFAULT if scenario_name is None else scenario_name)
@@ -187,6 +208,9 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
     if seconds is not None:
         check_seconds(seconds)
     seconds = seconds if seconds is not None else scenario.seconds or DEFAULT_SECONDS
+    window = _window(ctx, window, plot, seconds)
+    if layout != "full" and not plot:
+        raise click.UsageError("--layout is the layout of a plot: give --plot too", ctx)
     inputs = catalog.scenario_files([] if scenario_name is None else [scenario_name])
     with outputs({"--out": out, "--csv": csv_path, "--plot": plot}, inputs) as files:
         if plot:
@@ -197,7 +221,8 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
         if csv_path:
             files.write(csv_path, harness.csv_text(flight))
         if plot:
-            plots.plot_flight(plot, flight, write=files.write)
+            flight_plots.plot_flight(plot, flight, write=files.write, window=window,
+                                     layout=layout)
         _report(files)(format_summary(flight))
         files.commit()
     _written(out, csv_path)
@@ -395,6 +420,7 @@ def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
 @click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
               help="Draw the worst cases of each scenario to DIR/compare-NAME.png.")
+@WINDOW
 @click.option("--departures", is_flag=True,
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
@@ -403,7 +429,7 @@ def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
 @fails_cleanly
 @shows_aircraft_progress
 def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
-                plot_dir: str | None, departures: bool, params: tuple[str, ...]) -> None:
+                plot_dir: str | None, window, departures: bool, params: tuple[str, ...]) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
     Exit status 1 when a difference exceeds its bound."""
     import json
@@ -413,6 +439,7 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
     from kss747.scenarios import check_seconds
 
     check_seconds(seconds)
+    window = _window(ctx, window, plot_dir, seconds)
     if scenario == "all" and params:
         raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
                                  "kss747 fly --list shows each one's)", ctx=ctx,
@@ -435,7 +462,7 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                  catalog.scenario_files(names)) as files:
         results = {s.name: compare.compare_scenario(s, seconds) for s in scenarios}
         for name, path in paths.items():
-            compare.plot(results[name], path, write=files.write)
+            compare.plot(results[name], path, write=files.write, window=window)
         say = _report(files)
         if as_json:
             say(json.dumps(compare.as_json(results), indent=1))

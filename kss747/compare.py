@@ -450,10 +450,12 @@ def worst(c: ScenarioComparison, count: int = 3) -> list[Row]:
     return out[:count]
 
 
-def plot(c: ScenarioComparison, path, count: int = 3, symbols=None, *, write=None) -> None:
+def plot(c: ScenarioComparison, path=None, count: int = 3, symbols=None, *, write=None,
+         window=None):
     """The worst ``count`` variables of ``c`` (or the named ``symbols``): emulator,
-    as-programmed, as-written in SI, and emulator - as-programmed in LSB against its bound
-    (``kss747.plots.plot_compare``, to ``path`` by ``write`` if given)."""
+    as-programmed, as-written in SI, and emulator - as-programmed in LSB against its bound,
+    within ``window`` (t0, t1) s if given (``kss747.plots.plot_compare``: the Figure, written
+    to ``path`` if given, by ``write`` if given)."""
     from kss747 import plots
     panels = []
     for r in (worst(c, count) if symbols is None else [c.rows[n] for n in symbols]):
@@ -461,9 +463,9 @@ def plot(c: ScenarioComparison, path, count: int = 3, symbols=None, *, write=Non
         panels.append(plots.ComparePanel(
             r.symbol, r.unit, c.si(r.symbol, "emulator"), c.si(r.symbol, "programmed"),
             c.written.get(r.symbol), c.emulator[r.symbol] - model, r.bound_lsb))
-    plots.plot_compare(path, c.t, panels,
-                       f"kss747 compare: scenario {scenario_params.titled(c.name, c.params)}",
-                       write=write)
+    return plots.plot_compare(path, c.t, panels, f"kss747 compare: scenario "
+                              f"{scenario_params.titled(c.name, c.params)}", write=write,
+                              window=window)
 
 
 # ------------------------------------------------------------------ deviations

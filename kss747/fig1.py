@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from kss747 import catalog, harness, plots
+from kss747 import catalog, flight_plots, harness
 from kss747 import variables as V
 from kss747.scenarios import Scenario
 from kss747.sweep import scaled_history
@@ -45,8 +45,8 @@ def agreement(f) -> dict[str, float]:
 
 def plot(path: str | Path, seconds: float = SECONDS) -> dict[float, dict[str, float]]:
     """Draw Fig. 1's three panels for each of ``SCALES`` to ``path``
-    (``plots.plot_fig1_scales``); the agreement of each."""
+    (``flight_plots.plot_fig1_scales``); the agreement of each."""
     flights = {scale: flight(scale, seconds=seconds) for scale in SCALES}
     out = {scale: agreement(f) for scale, f in flights.items()}
-    plots.plot_fig1_scales(path, flights, out)
+    flight_plots.plot_fig1_scales(path, flights, out)
     return out

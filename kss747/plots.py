@@ -1,8 +1,11 @@
 """Every figure of kss747, drawn with matplotlib (imported only when a figure is drawn).
 
 Callers hand over plain data (arrays in SI, titles); nothing here computes kinematics or runs
-the machine. The format comes from the file name's suffix (PNG if none) and is checked by
-``figure_format`` before any run, so a bad name never costs a run.
+the machine. Every plot function builds a ``matplotlib.figure.Figure`` (no pyplot: no backend
+is chosen, nothing is left open; a notebook shows the returned Figure) with a grid on every
+panel, and returns it; it writes a file only when given a path. The format comes from the
+file name's suffix (PNG if none) and is checked by ``figure_format`` before any run, so a bad
+name never costs a run. ``span`` cuts a time window (``kss747 fly --window``) out of a flight.
 """
 from __future__ import annotations
 
@@ -13,19 +16,27 @@ from typing import Any, Callable
 
 import numpy as np
 
-from kss747 import scenario_params
-from kss747 import variables as V
+from kss747 import channels
 from kss747.errors import OutputError, PlotError
 from kss747.outputs import check_output, write_file
 from sigma2.text import printable
 
 
-def _pyplot() -> Any:
-    """matplotlib.pyplot on the file-only Agg backend."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
+def new_figure(rows: int, cols: int, figsize: tuple[float, float], **kwargs: Any):
+    """(Figure, axes (rows, cols)): a figure of its own, outside pyplot."""
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(rows, cols, squeeze=False, **kwargs)
+
+
+def span(t: np.ndarray, window: tuple[float, float] | None) -> slice:
+    """The frames of ``t`` (s) within ``window`` (t0, t1) s, both ends included; all of them
+    if None."""
+    if window is None:
+        return slice(None)
+    t0, t1 = window
+    return slice(int(np.searchsorted(t, t0 - 1e-9, "left")),
+                 int(np.searchsorted(t, t1 + 1e-9, "right")))
 
 
 def figure_format(path: str | Path) -> str:
@@ -54,9 +65,11 @@ Write = Callable[[str, bytes], None]
 """Where a figure goes: ``write(path, data)``, e.g. a command's ``OutputSet.write``."""
 
 
-def _writer(path: str | Path, write: Write | None) -> Write:
-    """``write`` (whose owner checked ``path``), else ``write_file`` with ``path`` checked now;
-    either way the format is, before anything is drawn."""
+def _writer(path: str | Path | None, write: Write | None) -> Write | None:
+    """None without a path; ``write`` (whose owner checked ``path``), else ``write_file`` with
+    ``path`` checked now; either way the format is, before anything is drawn."""
+    if path is None:
+        return None
     if write is None:
         check_plot(path)
         return write_file
@@ -64,25 +77,28 @@ def _writer(path: str | Path, write: Write | None) -> Write:
     return write
 
 
-def _save(fig: Any, path: str | Path, write: Write, title: str, dpi: float = 100,
-          title_size: float | None = None, rect: tuple | None = None) -> None:
-    """Title ``fig``, show every text in it printable (``sigma2.text.printable``: a file name
-    that is not UTF-8; matplotlib cannot lay such text out), lay it out (within ``rect``),
-    render it in memory, hand it to ``write``, close it."""
+def _save(fig: Any, path: str | Path | None, write: Write | None, title: str,
+          dpi: float = 100, title_size: float | None = None, rect: tuple | None = None):
+    """Title ``fig``, grid every panel, show every text in it printable
+    (``sigma2.text.printable``: a file name that is not UTF-8; matplotlib cannot lay such text
+    out), lay it out (within ``rect``); with a ``path``, render it in memory and hand it to
+    ``write``. Returns ``fig``."""
     from matplotlib.text import Text
+    fig.suptitle(title, **({} if title_size is None else {"fontsize": title_size}))
+    for ax in fig.axes:
+        ax.grid(True, alpha=0.35)
+    for item in fig.findobj(Text):
+        item.set_text(printable(item.get_text()))
+    fig.tight_layout(rect=rect)
+    if path is None:
+        return fig
     buffer = io.BytesIO()
-    try:
-        fig.suptitle(title, **({} if title_size is None else {"fontsize": title_size}))
-        for item in fig.findobj(Text):
-            item.set_text(printable(item.get_text()))
-        fig.tight_layout(rect=rect)
-        fig.savefig(buffer, format=figure_format(path), dpi=dpi)
-    finally:
-        _pyplot().close(fig)
+    fig.savefig(buffer, format=figure_format(path), dpi=dpi)
     try:
         write(str(path), buffer.getvalue())
     except OutputError as exc:
         raise PlotError(str(exc)) from None
+    return fig
 
 
 # ------------------------------------------------------------------ the motion base
@@ -144,14 +160,13 @@ def _draw_base(ax: Any, pose: BasePose, view: str, colour: str, faint: bool) -> 
     ax.plot(*xy(c), "o", color=ink, ms=3)
 
 
-def plot_base_panels(path: str | Path, panels: list[BasePanel], title: str, *,
-                     write: Write | None = None) -> None:
-    """Draw up to 15 motion-base panels (3 x 5), one scale per view, to exactly ``path`` (by
-    ``write`` if given, see ``_writer``)."""
+def plot_base_panels(path: str | Path | None, panels: list[BasePanel], title: str, *,
+                     write: Write | None = None):
+    """Up to 15 motion-base panels (3 x 5), one scale per view; the Figure, written to exactly
+    ``path`` if given (by ``write`` if given, see ``_writer``)."""
     from matplotlib.transforms import Bbox
     write = _writer(path, write)
-    plt = _pyplot()
-    fig, axes = plt.subplots(3, 5, figsize=(20, 11.5))
+    fig, axes = new_figure(3, 5, (20, 11.5))
     for ax, panel in zip(axes.flat, panels):
         if panel.neutral is not None:
             _draw_base(ax, panel.neutral, panel.view, "0.75", True)
@@ -161,91 +176,13 @@ def plot_base_panels(path: str | Path, panels: list[BasePanel], title: str, *,
         ax.set_xlabel(VIEW_LABELS[panel.view][0], fontsize=7)
         ax.set_ylabel(VIEW_LABELS[panel.view][1], fontsize=7)
         ax.tick_params(labelsize=7)
-        ax.grid(alpha=0.3)
     for view in VIEWS:  # one scale per view, so the panels of a view compare at a glance
         same = [ax for ax, panel in zip(axes.flat, panels) if panel.view == view]
         box = Bbox.union([ax.dataLim for ax in same])
         for ax in same:
             ax.set_xlim(box.x0 - 0.2, box.x1 + 0.2)
             ax.set_ylim(box.y0 - 0.2, box.y1 + 0.2)
-    _save(fig, path, write, title, dpi=80, title_size=10)
-
-
-# ------------------------------------------------------------------ the flight (kss747 fly --plot)
-
-_ROTATIONAL_PANELS = (  # axis, aircraft (angle, rate, acceleration), simulator words,
-    ("roll", ("phi", "p", "pdot"), ("MROLLC", "MROLLMD", "SROLLDD"), 5, 0),  # achieved pose
-    ("pitch", ("theta", "q", "qdot"), ("MPITCHC", "MPITCHMD", "SPITCHDD"), 4, 1),  # and rate
-    ("yaw", ("psi", "r", "rdot"), ("MYAWC", "MYAWMD", "MYAWDD"), 3, 2),
-)
-
-
-def plot_flight(path: str | Path, flight: Any, geometry: Any = None, *,
-                write: Write | None = None) -> None:
-    """The Fig. 1-style figure of a ``kss747.harness.Flight``: per rotational axis the
-    aircraft's attitude, rate and acceleration beside the simulator's (command, Euler rate after
-    washout, body-axis acceleration sum as the program computes it) and what the base achieves
-    (``Flight.achieved``: attitude, cab rate); the specific force per axis (the aircraft at the
-    program's pilot station, ``fx_station``.., the commanded cab ``Flight.cab_specific_force``,
-    the achieved cab); the six commands beside the achieved pose; the six legs as commanded
-    (thin) and achieved, with the stroke limits. To ``path`` by ``write`` if given
-    (``_writer``)."""
-    write = _writer(path, write)
-    plt = _pyplot()
-    t, a, si = flight.t, flight.history.aircraft, flight.si
-    deg = 180 / np.pi
-    fig, axes = plt.subplots(5, 3, figsize=(15, 17), sharex=True)
-    got = flight.achieved
-    for row, (axis, craft, sim, pose, rate) in enumerate(_ROTATIONAL_PANELS):
-        achieved = (got.poses[:, pose], got.rates[:, rate], None)
-        for col, (what, unit) in enumerate((("attitude", "deg"), ("rate", "deg/s"),
-                                            ("acceleration", "deg/s^2"))):
-            ax = axes[row, col]
-            if craft[col] in a:
-                ref = a[craft[col]] - (a[craft[col]][0] if craft[col] == "psi" else 0)
-                ax.plot(t, ref * deg, label=f"aircraft {craft[col]}")
-            ax.plot(t, si[sim[col]] * deg, label=f"simulator {sim[col]}")
-            if achieved[col] is not None:
-                ax.plot(t, achieved[col] * deg, "--", label=f"achieved {('', 'cab ')[col]}"
-                        f"{(axis, craft[1])[col]}")
-            ax.set_title(f"{axis} {what}")
-            ax.set_ylabel(unit)
-            ax.legend(loc="best", fontsize=8)
-    cab = flight.cab_specific_force
-    for col, axis in enumerate("xyz"):
-        ax = axes[3, col]
-        key = f"f{axis}_station"
-        if key in a:
-            ax.plot(t, a[key], label="aircraft, program's pilot station")
-        ax.plot(t, cab[:, col], label="commanded cab (MXMDD.., tilt)")
-        ax.plot(t, got.specific_force[:, col], "--", label="achieved cab")
-        ax.set_title(f"specific force {axis} (body axes)")
-        ax.set_ylabel("m/s^2")
-        ax.legend(loc="best", fontsize=8)
-    for i, name in enumerate(V.MOTION_BLOCK[:3]):
-        line, = axes[4, 0].plot(t, si[name], label=name)
-        axes[4, 0].plot(t, got.poses[:, i], "--", color=line.get_color(), label="achieved")
-    axes[4, 0].set_title("position commands, achieved (dashed)")
-    axes[4, 0].set_ylabel("m")
-    for i, name in enumerate(V.MOTION_BLOCK[3:]):
-        line, = axes[4, 1].plot(t, si[name] * deg, label=name)
-        axes[4, 1].plot(t, got.poses[:, 3 + i] * deg, "--", color=line.get_color())
-    axes[4, 1].set_title("attitude commands, achieved (dashed)")
-    axes[4, 1].set_ylabel("deg")
-    for i in range(6):
-        line, = axes[4, 2].plot(t, got.legs[:, i], label=f"leg {i + 1}")
-        axes[4, 2].plot(t, flight.legs[:, i], color=line.get_color(), linewidth=0.5)
-    g = geometry or flight.geometry
-    for end in (g.leg_min, g.leg_max):
-        axes[4, 2].axhline(end, color="k", linestyle="--", linewidth=1)
-    axes[4, 2].set_title("legs achieved, commanded (thin); dashed: stroke ends")
-    axes[4, 2].set_ylabel("m")
-    for ax in axes[4]:
-        ax.legend(loc="best", fontsize=8)
-        ax.set_xlabel("t (s)")
-    scenario = scenario_params.titled(flight.scenario, scenario_params.recorded(flight.meta))
-    _save(fig, path, write, f"kss747 fly: {scenario} - aircraft and simulator, "
-          "MAINMN1/MAINMN2 (1975) on the emulated Sigma 2", rect=(0, 0, 1, 0.98))
+    return _save(fig, path, write, title, dpi=80, title_size=10)
 
 
 # ------------------------------------------------------------------ kss747 compare
@@ -264,30 +201,33 @@ class ComparePanel:
     bound_lsb: float
 
 
-def plot_compare(path: str | Path, t: np.ndarray, panels: list[ComparePanel], title: str, *,
-                 write: Write | None = None) -> None:
-    """A column per variable: the time histories of the three models above, the difference
-    emulator - as-programmed (LSB) with the derived bound below; to ``path`` by ``write`` if
-    given (``_writer``)."""
+def plot_compare(path: str | Path | None, t: np.ndarray, panels: list[ComparePanel],
+                 title: str, *, write: Write | None = None,
+                 window: tuple[float, float] | None = None):
+    """A column per variable (titled ``channels.label``): the time histories of the three
+    models above, the difference emulator - as-programmed (LSB) with the derived bound below,
+    within ``window`` (t0, t1) s if given (``span``). The Figure, written to ``path`` if given
+    (by ``write`` if given: ``_writer``)."""
     write = _writer(path, write)
-    plt = _pyplot()
-    fig, axes = plt.subplots(2, len(panels), figsize=(4.5 * len(panels), 6), squeeze=False,
-                             sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    fig, axes = new_figure(2, len(panels), (4.5 * len(panels), 6), sharex=True,
+                           gridspec_kw={"height_ratios": [2, 1]})
+    s = span(t, window)
+    t = t[s]
     for col, p in enumerate(panels):
         top, bottom = axes[0, col], axes[1, col]
         if p.written is not None:
-            top.plot(t, p.written, color="0.6", lw=2.5, label="as written (report, SI)")
-        top.plot(t, p.programmed, color="C0", lw=1.2, label="as programmed (float)")
-        top.plot(t, p.emulator, color="C3", lw=0.8, ls="--", label="emulated Sigma 2")
-        top.set_title(p.symbol, fontsize=10)
+            top.plot(t, p.written[s], color="0.6", lw=2.5, label="as written (report, SI)")
+        top.plot(t, p.programmed[s], color="C0", lw=1.2, label="as programmed (float)")
+        top.plot(t, p.emulator[s], color="C3", lw=0.8, ls="--", label="emulated Sigma 2")
+        top.set_title(channels.label(p.symbol), fontsize=10)
         top.set_ylabel(p.unit)
-        bottom.plot(t, p.diff_lsb, color="C3", lw=0.8)
+        bottom.plot(t, p.diff_lsb[s], color="C3", lw=0.8)
         for sign in (1, -1):
             bottom.axhline(sign * p.bound_lsb, color="k", ls=":", lw=0.8)
         bottom.set_ylabel("emulator - programmed (LSB)")
         bottom.set_xlabel("t (s)")
     axes[0, 0].legend(fontsize=8)
-    _save(fig, path, write, title + "   (dotted: derived bound)", title_size=10)
+    return _save(fig, path, write, title + "   (dotted: derived bound)", title_size=10)
 
 
 # ------------------------------------------------------------------ the OMCT
@@ -301,15 +241,16 @@ BODE_STYLES = {"emulated": ("tab:red", "-", "o", "emulated (1975 program on sigm
 """Line colour, style, marker and legend of each curve of an OMCT Bode plot."""
 
 
-def plot_bode(path: str | Path, omega: np.ndarray, curves: dict[str, np.ndarray],
+def plot_bode(path: str | Path | None, omega: np.ndarray, curves: dict[str, np.ndarray],
               title: str, gain_unit: str, dense: np.ndarray | None = None, *,
-              write: Write | None = None) -> None:
+              write: Write | None = None):
     """One OMCT test in the standard's layout: gain (log) over the phase (deg), both against
     log frequency (rad/s). ``curves``: name (``BODE_STYLES``) -> complex response at ``omega``,
-    or at ``dense`` (rad/s) for the analytic curves; to ``path`` by ``write`` if given."""
+    or at ``dense`` (rad/s) for the analytic curves. The Figure, written to ``path`` if given
+    (by ``write`` if given)."""
     write = _writer(path, write)
-    plt = _pyplot()
-    fig, (ax_g, ax_p) = plt.subplots(2, 1, figsize=(7.5, 7), sharex=True)
+    fig, axes = new_figure(2, 1, (7.5, 7), sharex=True)
+    ax_g, ax_p = axes[:, 0]
     for name, h in curves.items():
         colour, style, marker, label = BODE_STYLES[name]
         w = omega if marker else dense
@@ -323,37 +264,4 @@ def plot_bode(path: str | Path, omega: np.ndarray, curves: dict[str, np.ndarray]
     for ax in (ax_g, ax_p):
         ax.grid(True, which="both", alpha=0.3)
     ax_g.legend(fontsize=8)
-    _save(fig, path, write, title, title_size=10)
-
-
-# ------------------------------------------------------------------ Fig. 1, both VRRD scales
-
-FIG1_PANELS = (("bank", "phi", "MROLLC", "deg"), ("roll rate", "p", "MROLLMD", "deg/s"),
-               ("roll acceleration", "pdot", "SROLLDD", "deg/s^2"))
-"""Fig. 1's three panels: title, aircraft channel, simulator word, unit."""
-
-
-def plot_fig1_scales(path: str | Path, flights: dict, agreement: dict, *,
-                     write: Write | None = None) -> None:
-    """Fig. 1's three panels (aircraft vs simulator) in one row per VRRD scale of ``flights``
-    (scale -> ``Flight``), each row's roll-acceleration agreement (``kss747.fig1``) noted. To
-    ``path`` by ``write`` if given (``_writer``)."""
-    write = _writer(path, write)
-    plt = _pyplot()
-    fig, axes = plt.subplots(len(flights), 3, figsize=(15, 4 * len(flights)), sharex=True,
-                             squeeze=False)
-    deg = 180 / np.pi
-    for row, (scale, f) in enumerate(flights.items()):
-        for ax, (what, craft, sim, unit) in zip(axes[row], FIG1_PANELS):
-            ax.plot(f.t, f.history.aircraft[craft] * deg, label=f"aircraft {craft}")
-            ax.plot(f.t, f.si[sim] * deg, label=f"simulator {sim}")
-            ax.set_title(f"{what}, VRRD at {scale:g} rad/s^2")
-            ax.set_ylabel(unit)
-            ax.legend(loc="best", fontsize=8)
-        a = agreement[scale]
-        axes[row, 2].text(0.02, 0.05, f"slope {a['slope']:.2f}, r = {a['correlation']:.3f}",
-                          transform=axes[row, 2].transAxes)
-    for ax in axes[-1]:
-        ax.set_xlabel("t (s)")
-    _save(fig, path, write, "Fig. 1 (aileron-step): aircraft vs simulator under both VRRD "
-          "scales")
+    return _save(fig, path, write, title, title_size=10)

@@ -80,3 +80,27 @@ class Real(click.ParamType):
             self.fail(f"{shown(value.strip(text.BLANKS))} is not in the range "
                       f"{self.low:g}..{self.high:g}{unit}", param, ctx)
         return number
+
+
+class Span(click.ParamType):
+    """``T0:T1``: two decimal reals (``Real``'s rule) with low <= T0 < T1 <= high, as a tuple
+    (e.g. ``kss747 fly --window 0.5:6``, seconds). Whether the span lies within what a
+    command has (a flight's length) is the command's check."""
+
+    name = "T0:T1"
+
+    def __init__(self, low: float, high: float, unit: str = ""):
+        self.ends = Real(low, high, unit)
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, tuple):
+            return value
+        first, colon, second = str(value).partition(":")
+        if not colon:
+            self.fail(f"{shown(value)} is not T0:T1 (two numbers and a colon, e.g. 0.5:6)",
+                      param, ctx)
+        t0, t1 = (self.ends.convert(v, param, ctx) for v in (first, second))
+        if not t1 > t0:
+            self.fail(f"{shown(value)}: the end {t1:g} is not after the start {t0:g}", param,
+                      ctx)
+        return t0, t1
