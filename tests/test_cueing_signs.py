@@ -18,7 +18,7 @@ import pytest
 
 from kss747 import harness
 from kss747 import platform as pf
-from kss747 import plots
+from kss747 import channels, flight_plots
 from kss747 import scenarios as S
 from kss747.aircraft import fly as fly_aircraft
 from kss747.frame import FRAME_S
@@ -274,34 +274,32 @@ def test_sustained_lateral_cab_and_aircraft_specific_force_agree(flights):
     assert np.all((cab[late, 1] > 0.8) & (cab[late, 1] < 1.05))
 
 
-def test_figure_panels_plot_matching_axes_and_signs(flights, monkeypatch):
+def test_figure_panels_plot_matching_axes_and_signs(flights):
     """``plot_flight``: each specific-force panel draws the aircraft's pilot-station force and
     ``Flight.cab_specific_force`` and the achieved cab's of the SAME axis, in m/s^2; each
     attitude panel the aircraft's angle, the simulator's command and the achieved angle of the
     same axis, in degrees."""
-    captured = []
-    monkeypatch.setattr(plots, "_save", lambda fig, *args, **kwargs: captured.append(fig))
     f = flights["aileron-step"]
-    plots.plot_flight("unused.png", f)
-    fig = captured[0]
+    fig = flight_plots.plot_flight(None, f)
     panels = {ax.get_title(): {ln.get_label(): ln.get_ydata() for ln in ax.get_lines()}
               for ax in fig.axes}
     cab, a = f.cab_specific_force, f.history.aircraft
     for col, axis in enumerate("xyz"):
         lines = panels[f"specific force {axis} (body axes)"]
-        np.testing.assert_array_equal(lines["aircraft, program's pilot station"],
+        np.testing.assert_array_equal(lines[channels.label(f"f{axis}_station")],
                                       a[f"f{axis}_station"])
-        np.testing.assert_array_equal(lines["commanded cab (MXMDD.., tilt)"], cab[:, col])
-        np.testing.assert_array_equal(lines["achieved cab"], f.achieved.specific_force[:, col])
+        np.testing.assert_array_equal(lines[channels.label(f"cab_f{axis}")], cab[:, col])
+        np.testing.assert_array_equal(lines[channels.label(f"achieved_f{axis}")],
+                                      f.achieved.specific_force[:, col])
     deg = 180 / math.pi
     for axis, craft, sim in (("roll", "phi", "MROLLC"), ("pitch", "theta", "MPITCHC")):
         lines = panels[f"{axis} attitude"]
-        np.testing.assert_allclose(lines[f"aircraft {craft}"], a[craft] * deg)
-        np.testing.assert_allclose(lines[f"simulator {sim}"], decoded(f, sim) * deg)
+        np.testing.assert_allclose(lines[channels.label(craft)], a[craft] * deg)
+        np.testing.assert_allclose(lines[channels.label(sim)], decoded(f, sim) * deg)
         pose = {"roll": 5, "pitch": 4}[axis]
-        np.testing.assert_allclose(lines[f"achieved {axis}"], f.achieved.poses[:, pose] * deg)
-    assert panels["roll attitude"]["simulator MROLLC"][frame(3.0)] > 0
-    plots._pyplot().close(fig)
+        np.testing.assert_allclose(lines[channels.label(f"achieved_{craft}")],
+                                   f.achieved.poses[:, pose] * deg)
+    assert panels["roll attitude"][channels.label("MROLLC")][frame(3.0)] > 0
 
 
 # ------------------------------------------------------------------ 4. the flown inputs
