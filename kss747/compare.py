@@ -31,7 +31,7 @@ from typing import Mapping
 
 import numpy as np
 
-from kss747 import checks, scenario_params
+from kss747 import checks, notebook, scenario_params
 from kss747 import reference as ref
 from kss747.scenarios import Scenario, check_seconds
 
@@ -257,6 +257,7 @@ class Row:
                 "written_max_si": self.written_max_si}
 
 
+@notebook.summarised(notebook.comparison_summary)
 @dataclass(frozen=True)
 class ScenarioComparison:
     """Everything one scenario's comparison computed (rows by symbol, and the three runs);

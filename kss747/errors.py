@@ -98,3 +98,8 @@ class SweepInterrupted(KeyboardInterrupt):
     def __init__(self, result: Any):
         super().__init__(f"{result.finished} of {len(result.table.rows)} runs finished")
         self.result = result
+
+
+class MissingExtraError(Kss747Error, ImportError):
+    """An optional dependency a call needs is not installed (``pandas`` for
+    ``Flight.to_dataframe``): the message names the extra to install."""

@@ -38,12 +38,13 @@ from typing import Callable, Mapping
 import numpy as np
 
 from kss747 import achieved as ach
-from kss747 import catalog, checks
+from kss747 import catalog, channels, checks, flight_plots, notebook
 from kss747 import platform as pf
 from kss747 import variables as V
 from kss747.errors import ImageBuildError
 from kss747.frame import FRAME_S
-from kss747.scenarios import History, Scenario, check_history, check_seconds, frame_times
+from kss747.scenarios import (AIRCRAFT_KEYS, History, Scenario, check_history, check_seconds,
+                              frame_times)
 from sigma2 import Machine, isa
 from sigma2.asm import assemble_file
 from sigma2.asm.linker import link
@@ -187,6 +188,7 @@ def shows_progress(frames: int, fast: bool) -> bool:
     return frames > (FAST_SECOND_FRAMES if fast else REFERENCE_CHUNK_FRAMES)
 
 
+@notebook.summarised(notebook.flight_summary)
 @dataclass(frozen=True, eq=False)
 class Flight:
     """One flight of MAINMN1 + MAINMN2, every frame as data (SI unless named words).
@@ -264,6 +266,18 @@ class Flight:
     def saturated_frames(self) -> dict[str, np.ndarray]:
         """{input symbol: frame numbers} for the inputs that saturated in some frame."""
         return {s: np.flatnonzero(m) for s, m in self.saturated.items() if m.any()}
+
+    def to_dataframe(self):
+        """The saved columns (``columns``) as a pandas DataFrame indexed by t (s), the units in
+        ``attrs["units"]``, ``metadata`` in ``attrs["meta"]`` (``notebook.dataframe``; needs
+        the ``pandas`` extra)."""
+        return notebook.dataframe(columns(self), metadata(self))
+
+    def plot(self, path=None, *, window: tuple[float, float] | None = None,
+             layout: str = "full"):
+        """The flight's matplotlib Figure (``flight_plots.plot_flight``), written to ``path``
+        only if one is given."""
+        return flight_plots.plot_flight(path, self, window=window, layout=layout)
 
 
 def motion_poses(si: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -455,9 +469,13 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
 
 def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
     """Every saved column, name -> (unit, float64[F]): ``t``; the scenario's inputs as
-    ``in_<SYMBOL>`` (SI, before quantisation); the discretes (0/1); every output and state by
-    symbol (SI, from the recorded words); the legs ``leg1``..``leg6`` (m, the float transform
-    of the commands); what the base achieves (``Achieved.columns``)."""
+    ``in_<SYMBOL>`` (SI, before quantisation: a saved flight flies again as a scenario file);
+    the discretes (0/1); every output and state by symbol (SI, from the recorded words); the
+    legs ``leg1``..``leg6`` (m, the float transform of the commands); the commanded cab's
+    specific force ``cab_fx``.. (m/s^2, ``cab_specific_force``); the aircraft's channels
+    (``scenarios.AIRCRAFT_KEYS`` it has: attitude, rates, accelerations, specific force at the
+    pilot's eye and at the program's station ``fx_station``..); what the base achieves
+    (``Achieved.columns``). Names and units: ``kss747.channels``."""
     checks.instance(flight, Flight, "flight")
     out = {"t": ("s", flight.t)}
     for s, x in flight.inputs_si.items():
@@ -468,6 +486,12 @@ def columns(flight: Flight) -> dict[str, tuple[str, np.ndarray]]:
         out[s] = (V.variable(s).unit, flight.si[s])
     for i in range(6):
         out[f"leg{i + 1}"] = ("m", flight.legs[:, i])
+    cab = flight.cab_specific_force
+    for i, axis in enumerate("xyz"):
+        out[f"cab_f{axis}"] = (channels.unit(f"cab_f{axis}"), cab[:, i])
+    for key in AIRCRAFT_KEYS:
+        if key in flight.history.aircraft:
+            out[key] = (channels.unit(key), np.asarray(flight.history.aircraft[key], float))
     return out | flight.achieved.columns()
 
 

@@ -36,7 +36,7 @@ from typing import Mapping
 
 import numpy as np
 
-from kss747 import omct_runs
+from kss747 import notebook, omct_runs
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 
@@ -153,6 +153,7 @@ class Response:
         return np.degrees(np.angle(self.h))
 
 
+@notebook.summarised(notebook.omct_summary)
 @dataclass(frozen=True)
 class Result:
     """The OMCT: per test number, per model, the response; the plans and the amplitude scale."""

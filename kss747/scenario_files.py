@@ -5,6 +5,11 @@ A CSV is decoded (UTF-8) and parsed a row at a time into one float64 table, its 
 kept, at most ``MAX_FILE_FRAMES`` rows; an NPZ file goes through the one bounded NPZ reader
 (``kss747.npzfile``). Every problem is one ``ScenarioError`` naming the file, and for a CSV the
 line of the file (``sigma2.text``'s line rule).
+
+A saved flight (``kss747 fly --out`` / ``--csv``: ``harness.columns``) is a scenario file too,
+known by its ``in_<SYMBOL>`` columns: those are its inputs (SI, before quantisation, so it
+flies again to the same words), ``t``, the discretes and the aircraft channels are kept, and
+every other column (what the flight recorded) is left aside.
 """
 from __future__ import annotations
 
@@ -55,6 +60,21 @@ def accelerations_from_forces(si: Mapping[str, np.ndarray], on_ground) -> dict:
     return dict(zip(("UWD", "VWD", "WWD", "UBD", "VBDM", "WBD"), (*force, *body)))
 
 
+SAVED_INPUT = "in_"
+"""The prefix of a saved flight's input columns (``harness.columns``)."""
+
+
+def _saved_flight(names: list[str]) -> dict[str, str] | None:
+    """For a saved flight's column ``names`` (some ``in_<SYMBOL>``): file column -> scenario
+    column of those read (``in_X`` -> X; ``t``, discretes, aircraft channels as they are);
+    None for any other file."""
+    if not any(n.startswith(SAVED_INPUT) for n in names):
+        return None
+    kept = ("t", *DISCRETES, *AIRCRAFT_KEYS)
+    return {n: n[len(SAVED_INPUT):] if n.startswith(SAVED_INPUT) else n for n in names
+            if n.startswith(SAVED_INPUT) or n in kept}
+
+
 def _read_columns(path: str) -> tuple[dict[str, np.ndarray], list[int] | None]:
     """The file's columns (float64) and, for a CSV, the line number of each frame's row."""
     npz = path.lower().endswith(".npz")
@@ -66,6 +86,9 @@ def _read_columns(path: str) -> tuple[dict[str, np.ndarray], list[int] | None]:
                            members=MAX_NPZ_MEMBERS, inflated=MAX_NPZ_INFLATED)
     except SourceError as exc:
         raise ScenarioError(str(exc)) from None
+    saved = _saved_flight(list(columns))
+    if saved is not None:
+        columns = {saved[n]: c for n, c in columns.items() if n in saved}
     _check_names(path, list(columns))
     for name, col in columns.items():
         if col.ndim != 1 or col.dtype.kind not in "biuf":
@@ -133,7 +156,8 @@ def _read_csv(path: str, text: str) -> tuple[dict[str, np.ndarray], list[int]]:
                 continue
             if names is None:
                 names = [h.strip() for h in row]
-                _check_names(f"{path}:{line}", names)
+                saved = _saved_flight(names)
+                _check_names(f"{path}:{line}", names if saved is None else list(saved.values()))
                 header_line = line
                 continue
             if len(lines) == MAX_FILE_FRAMES:
@@ -148,7 +172,8 @@ def _read_csv(path: str, text: str) -> tuple[dict[str, np.ndarray], list[int]]:
     if not lines:
         raise ScenarioError(f"{path}: no data rows after the header (line {header_line})")
     table = np.frombuffer(values, dtype=np.float64).reshape(len(lines), len(names))
-    return {name: table[:, i] for i, name in enumerate(names)}, lines.tolist()
+    kept = {n: n for n in names} if saved is None else saved
+    return {kept[n]: table[:, i] for i, n in enumerate(names) if n in kept}, lines.tolist()
 
 
 def read_history(path: str) -> History:

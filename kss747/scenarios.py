@@ -15,7 +15,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from kss747 import checks
+from kss747 import checks, notebook
 from kss747.errors import Kss747ArgumentError, Kss747Error
 from kss747.frame import FRAME_S
 from kss747.platform import rotation_matrices
@@ -56,6 +56,7 @@ aircraft with the simulator uses it. fx_pilot..: at the pilot's eye, JSBSim's ey
 flown scenario; the station itself in a kinematic one."""
 
 
+@notebook.summarised(notebook.history_summary)
 @dataclass(frozen=True)
 class History:
     """One scenario's inputs, one row per 50 ms frame (``t[k] = k * FRAME_S``)."""

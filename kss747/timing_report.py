@@ -28,7 +28,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from kss747 import checks, output_timing, scenario_params
+from kss747 import checks, notebook, output_timing, scenario_params
 from kss747.errors import TimingReportError
 from kss747.frame import FRAME_S
 from kss747.harness import Flight, build_image
@@ -229,6 +229,7 @@ def sensitivity(model: TimingModel, counts: np.ndarray, target_us: float) -> dic
 
 
 # ---------------------------------------------------------------- the report
+@notebook.summarised(notebook.timing_summary)
 @dataclass(frozen=True)
 class TimingReport:
     """Everything ``kss747 timing`` prints or writes, computed from one flight."""
