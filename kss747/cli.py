@@ -14,6 +14,7 @@ from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
 from kss747.outputs import OutputSet
 from kss747.scenarios import MAX_SECONDS
+from sigma2 import notices
 from sigma2.errors import Sigma2Error, UsageError, one_line_warnings
 from sigma2.options import Count, Real, Span
 from sigma2.text import printable
@@ -53,10 +54,18 @@ class Commands(click.Group):
             ctx.exit(INTERRUPTED)
 
 
+def notice(text: str) -> None:
+    """A notice of ``sigma2.notices`` (a first compile): one line on stderr."""
+    click.echo(text, err=True)
+
+
 @click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
-def main() -> None:
+@click.version_option(package_name="sigma2-kss747", prog_name="kss747")
+@click.pass_context
+def main(ctx: click.Context) -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
+    ctx.with_resource(notices.listen(notice))    # "compiling the emulator": stderr
 
 
 def fails_cleanly(command):
@@ -460,7 +469,12 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                  for s in scenarios}
     with outputs({f"--plot ({name})": path for name, path in paths.items()},
                  catalog.scenario_files(names)) as files:
-        results = {s.name: compare.compare_scenario(s, seconds) for s in scenarios}
+        results = {}
+        for s in scenarios:              # progress on stderr: stdout holds the table / JSON
+            results[s.name] = compare.compare_scenario(s, seconds)
+            click.echo(f"compare: {len(results)} of {len(scenarios)} done: {s.name} "
+                       f"({'within its bounds' if results[s.name].ok else 'NOT within'})",
+                       err=True)
         for name, path in paths.items():
             compare.plot(results[name], path, write=files.write, window=window)
         say = _report(files)

@@ -41,6 +41,7 @@ def fails_cleanly(command):
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="sigma2-kss747", prog_name="sigma2")
 def main() -> None:
     """SDS Sigma 2 emulator, assembler and tools (ISA.md version 1)."""
     one_line_warnings()          # a refused cache: one line on stderr

@@ -21,10 +21,10 @@ import hashlib
 import sys
 from pathlib import Path
 
-from numba.core import caching
+from numba.core import caching, event
 from numba.extending import register_jitable
 
-from sigma2 import alu, isa, job, predecode, semantics
+from sigma2 import alu, isa, job, notices, predecode, semantics
 
 CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl   # numba < 0.60: private
 
@@ -67,6 +67,20 @@ class StampedLocator(caching._CacheLocator):
 
 
 CACHE_IMPL._locator_classes.insert(0, StampedLocator)
+
+
+class CompileNotice(event.Listener):
+    """numba's ``numba:compile`` event, which it raises only once its cache missed:
+    ``notices.compiling`` (a command line's "compiling the emulator" line)."""
+
+    def on_start(self, ev) -> None:
+        notices.compiling()
+
+    def on_end(self, ev) -> None:
+        pass
+
+
+event.register("numba:compile", CompileNotice())
 
 KERNEL_MODULES = (alu, isa, predecode, semantics, sys.modules[__name__])
 """The modules whose functions (and numba set-up) are compiled into every engine: stamp them

@@ -43,7 +43,7 @@ from numba import njit
 from numba.core import types
 from numba.extending import intrinsic
 
-from sigma2 import blocks, cache_entries, codegen, fast, files, isa, jit, kernels, state
+from sigma2 import blocks, cache_entries, codegen, fast, files, isa, jit, kernels, notices, state
 from sigma2 import job as layout
 from sigma2.errors import CacheWarning, SettingError, SourceError
 from sigma2.job import BUDGET, EXECUTED, FRAME, START, STATUS_DONE, STATUS_SLICE, UNTIL
@@ -152,6 +152,7 @@ def _kept(name: str, build: Callable[[], bytes]) -> bytes:
         kept = None
     if kept is not None:
         return kept[32:]
+    notices.compiling()
     data = build()
     if directory:
         _keep(directory, name, hashlib.sha256(data).digest() + data)
