@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from sigma2 import isa
+from sigma2 import isa, notices
 from sigma2.errors import Sigma2Error, UsageError, one_line_warnings
 from sigma2.options import Count, parse_address
 
@@ -42,9 +42,11 @@ def fails_cleanly(command):
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="sigma2-kss747", prog_name="sigma2")
-def main() -> None:
+@click.pass_context
+def main(ctx: click.Context) -> None:
     """SDS Sigma 2 emulator, assembler and tools (ISA.md version 1)."""
     one_line_warnings()          # a refused cache: one line on stderr
+    ctx.with_resource(notices.listen(lambda text: click.echo(text, err=True)))   # a compile
 
 
 def target_note(word: int, address: int) -> str:
