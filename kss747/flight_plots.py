@@ -22,9 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from kss747 import channels, scenario_params
+from kss747 import channels, plots, scenario_params
 from kss747.platform import AXES, load_table1
-from kss747.plots import Write, _save, _writer, new_figure, span
 
 DEG = 180 / math.pi
 LAYOUTS = ("full", "fig1")
@@ -155,7 +154,7 @@ def _title(flight, what: str) -> str:
 
 
 def plot_flight(path: str | Path | None, flight, geometry: Any = None, *,
-                write: Write | None = None, window: tuple[float, float] | None = None,
+                write: plots.Write | None = None, window: tuple[float, float] | None = None,
                 layout: str = "full"):
     """The figure of ``flight`` in ``layout`` (``LAYOUTS``) within ``window`` (t0, t1) s
     (``plots.span``; the whole flight if None). ``full``: per rotational axis the aircraft's
@@ -168,9 +167,9 @@ def plot_flight(path: str | Path | None, flight, geometry: Any = None, *,
     ``write`` if given, ``plots._writer``). ``geometry``: unused, the flight's own."""
     if layout == "fig1":
         return plot_fig1(path, flight, write=write, window=window)
-    write = _writer(path, write)
-    s = span(flight.t, window)
-    fig, axes = new_figure(6, 3, (15, 20), sharex=True)
+    write = plots._writer(path, write)
+    s = plots.span(flight.t, window)
+    fig, axes = plots.new_figure(6, 3, (15, 20), sharex=True)
     for row in range(3):
         _rotational(axes[row], flight, row, s)
     t, a, cab, got = flight.t[s], flight.history.aircraft, flight.cab_specific_force, \
@@ -188,20 +187,20 @@ def plot_flight(path: str | Path | None, flight, geometry: Any = None, *,
     _limits(axes[5], flight, s)
     for ax in axes[5]:
         ax.set_xlabel("t (s)")
-    return _save(fig, path, write, _title(flight, "aircraft and simulator, MAINMN1/MAINMN2 "
-                                          "(1975) on the emulated Sigma 2"),
-                 rect=(0, 0, 1, 0.98))
+    return plots._save(fig, path, write, _title(flight, "aircraft and simulator, MAINMN1/"
+                                                "MAINMN2 (1975) on the emulated Sigma 2"),
+                       rect=(0, 0, 1, 0.98))
 
 
-def plot_fig1(path: str | Path | None, flight, *, write: Write | None = None,
+def plot_fig1(path: str | Path | None, flight, *, write: plots.Write | None = None,
               window: tuple[float, float] | None = None):
     """Fig. 1's layout for ``flight``: bank, roll rate and roll acceleration, aircraft vs
     simulator (and achieved); below, the roll command as the limit check judges it (the
     command MROLLC, its backward-difference rate and acceleration, in deg, deg/s, deg/s^2)
     against Table 1's limits, violations marked. The Figure, written to ``path`` if given."""
-    write = _writer(path, write)
-    s = span(flight.t, window)
-    fig, axes = new_figure(2, 3, (15, 8), sharex=True)
+    write = plots._writer(path, write)
+    s = plots.span(flight.t, window)
+    fig, axes = plots.new_figure(2, 3, (15, 8), sharex=True)
     _rotational(axes[0], flight, 0, s)
     rep, lim, t, k = flight.limits, load_table1(), flight.t[s], AXES.index("phi")
     checked = (("position", _angle(flight.poses[:, k]), (lim.position_min[k],
@@ -219,16 +218,17 @@ def plot_fig1(path: str | Path | None, flight, *, write: Write | None = None,
         ax.set_ylabel(unit)
         ax.set_xlabel("t (s)")
         ax.legend(loc="best", fontsize=7)
-    return _save(fig, path, write, _title(flight, "Fig. 1 layout: roll, aircraft vs simulator"))
+    return plots._save(fig, path, write,
+                       _title(flight, "Fig. 1 layout: roll, aircraft vs simulator"))
 
 
 def plot_fig1_scales(path: str | Path | None, flights: dict, agreement: dict, *,
-                     write: Write | None = None):
+                     write: plots.Write | None = None):
     """Fig. 1's three panels (aircraft vs simulator) in one row per VRRD scale of ``flights``
     (scale -> ``Flight``), each row's roll-acceleration agreement (``kss747.fig1``) noted. The
     Figure, written to ``path`` if given (by ``write`` if given)."""
-    write = _writer(path, write)
-    fig, axes = new_figure(len(flights), 3, (15, 4 * len(flights)), sharex=True)
+    write = plots._writer(path, write)
+    fig, axes = plots.new_figure(len(flights), 3, (15, 4 * len(flights)), sharex=True)
     for row, (scale, f) in enumerate(flights.items()):
         _rotational(axes[row], f, 0, slice(None))
         for ax in axes[row]:
@@ -238,5 +238,5 @@ def plot_fig1_scales(path: str | Path | None, flights: dict, agreement: dict, *,
                           transform=axes[row, 2].transAxes)
     for ax in axes[-1]:
         ax.set_xlabel("t (s)")
-    return _save(fig, path, write, "Fig. 1 (aileron-step): aircraft vs simulator under both "
-                 "VRRD scales")
+    return plots._save(fig, path, write, "Fig. 1 (aileron-step): aircraft vs simulator under "
+                       "both VRRD scales")

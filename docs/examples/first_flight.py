@@ -1,6 +1,6 @@
-"""A first flight from Python (README "In a notebook"): fly, read the summary, draw Fig. 1's
-layout, take the flight as a table. A notebook cell shows the same objects (their HTML repr,
-the Figure).
+"""A first flight from Python (README "The flight API": In a notebook): fly, read the
+summary, draw Fig. 1's layout, take the flight as a table. A notebook cell shows the same
+objects (their HTML repr, the Figure).
 
     python docs/examples/first_flight.py [OUT_DIR]      (writes OUT_DIR/first_flight.png)
 """
