@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from kss747 import channels, plots, scenario_params
+from kss747.errors import Kss747ArgumentError
 from kss747.platform import AXES, load_table1
 
 DEG = 180 / math.pi
@@ -165,6 +166,9 @@ def plot_flight(path: str | Path | None, flight, geometry: Any = None, *,
     the legs achieved and commanded (thin) against the stroke ends; the commanded rates as %
     of their limits. ``fig1``: ``plot_fig1``. The Figure, written to ``path`` if given (by
     ``write`` if given, ``plots._writer``). ``geometry``: unused, the flight's own."""
+    if layout not in LAYOUTS:
+        raise Kss747ArgumentError(f"layout must be one of {', '.join(LAYOUTS)}, not "
+                                  f"{layout!r:.40}")
     if layout == "fig1":
         return plot_fig1(path, flight, write=write, window=window)
     write = plots._writer(path, write)

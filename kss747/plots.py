@@ -16,8 +16,8 @@ from typing import Any, Callable
 
 import numpy as np
 
-from kss747 import channels
-from kss747.errors import OutputError, PlotError
+from kss747 import channels, checks
+from kss747.errors import Kss747ArgumentError, OutputError, PlotError
 from kss747.outputs import check_output, write_file
 from sigma2.text import printable
 
@@ -31,10 +31,14 @@ def new_figure(rows: int, cols: int, figsize: tuple[float, float], **kwargs: Any
 
 def span(t: np.ndarray, window: tuple[float, float] | None) -> slice:
     """The frames of ``t`` (s) within ``window`` (t0, t1) s, both ends included; all of them
-    if None."""
+    if None. A window that is no two finite numbers with t0 < t1 is a
+    ``Kss747ArgumentError`` (``kss747.checks``)."""
     if window is None:
         return slice(None)
-    t0, t1 = window
+    ends = checks.reals(window, "window", 1)
+    if ends.shape != (2,) or not np.isfinite(ends).all() or not ends[0] < ends[1]:
+        raise Kss747ArgumentError(f"window must be (t0, t1) s with t0 < t1, not {window!r:.60}")
+    t0, t1 = ends
     return slice(int(np.searchsorted(t, t0 - 1e-9, "left")),
                  int(np.searchsorted(t, t1 + 1e-9, "right")))
 

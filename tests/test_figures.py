@@ -169,3 +169,21 @@ def test_fly_draws_the_window_and_the_fig1_layout(tmp_path):
                                   "fig1"])
     assert r.exit_code == 0, r.output
     assert path.read_bytes().startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"window": (2.0, 1.0)}, "t0 < t1"), ({"window": (0.0, float("nan"))}, "t0 < t1"),
+    ({"window": "0:1"}, "must be numbers"), ({"window": (1.0, 2.0, 3.0)}, "t0 < t1"),
+    ({"layout": "fig2"}, "layout must be one of full, fig1"),
+])
+def test_the_python_api_checks_window_and_layout(flight, kwargs, message):
+    from kss747.errors import Kss747Error
+    with pytest.raises(Kss747Error, match=message):
+        flight.plot(**kwargs)
+
+
+def test_the_platform_figure_is_returned_too(tmp_path, monkeypatch):
+    from kss747 import platform as pf
+    monkeypatch.chdir(tmp_path)
+    fig = pf.plot_geometry(None)
+    assert isinstance(fig, Figure) and len(fig.axes) == 15 and list(tmp_path.iterdir()) == []

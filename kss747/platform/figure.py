@@ -24,15 +24,16 @@ def _pose(g: Geometry, pose: np.ndarray, binding: frozenset = frozenset()) -> pl
                           r[:, 0], binding)
 
 
-def plot_geometry(path: str | Path, geometry: Geometry | None = None, *,
-                  write: plots.Write | None = None) -> None:
-    """Draw the base and platform in the neutral pose (side, rear and top views) and at each of the
-    12 single-DOF stroke limits (each in the view that shows its axis), to the image file ``path``
-    exactly (format from its suffix, PNG if none; by ``write`` if given, e.g. a command's
-    ``OutputSet.write``). Raises PlotError, leaving no file, on failure."""
-    if write is None:
+def plot_geometry(path: str | Path | None, geometry: Geometry | None = None, *,
+                  write: plots.Write | None = None):
+    """The base and platform in the neutral pose (side, rear and top views) and at each of the
+    12 single-DOF stroke limits (each in the view that shows its axis): the Figure, written to
+    the image file ``path`` exactly if given (format from its suffix, PNG if none; by ``write``
+    if given, e.g. a command's ``OutputSet.write``). Raises PlotError, leaving no file, on
+    failure."""
+    if path is not None and write is None:
         plots.check_plot(path)
-    else:
+    elif path is not None:
         plots.figure_format(path)
     g = geometry_or_default(geometry)
     sd = single_dof_limits(g)
@@ -51,7 +52,7 @@ def plot_geometry(path: str | Path, geometry: Geometry | None = None, *,
             pose = _pose(g, unit_pose(k, value), frozenset(legs.tolist()))
             panels.append(plots.BasePanel(f"{name} {side}: {shown} ({which} at {end})",
                                           AXIS_VIEW[k], pose, neutral))
-    plots.plot_base_panels(path, panels, f"{g.name or 'motion base'}: neutral and single-DOF "
+    return plots.plot_base_panels(path, panels, f"{g.name or 'motion base'}: neutral and single-DOF "
                            "stroke limits. Grey: base joints and the neutral pose; blue: platform "
                            "and legs; red: legs at a stroke end; black: centroid and platform "
                            "x axis", write=write)
