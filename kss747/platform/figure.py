@@ -52,7 +52,7 @@ def plot_geometry(path: str | Path | None, geometry: Geometry | None = None, *,
             pose = _pose(g, unit_pose(k, value), frozenset(legs.tolist()))
             panels.append(plots.BasePanel(f"{name} {side}: {shown} ({which} at {end})",
                                           AXIS_VIEW[k], pose, neutral))
-    return plots.plot_base_panels(path, panels, f"{g.name or 'motion base'}: neutral and single-DOF "
-                           "stroke limits. Grey: base joints and the neutral pose; blue: platform "
-                           "and legs; red: legs at a stroke end; black: centroid and platform "
-                           "x axis", write=write)
+    return plots.plot_base_panels(
+        path, panels, f"{g.name or 'motion base'}: neutral and single-DOF stroke limits. Grey: "
+        "base joints and the neutral pose; blue: platform and legs; red: legs at a stroke end; "
+        "black: centroid and platform x axis", write=write)
