@@ -46,7 +46,7 @@ def fails_cleanly(command):
 def main(ctx: click.Context) -> None:
     """SDS Sigma 2 emulator, assembler and tools (ISA.md version 1)."""
     one_line_warnings()          # a refused cache: one line on stderr
-    ctx.with_resource(notices.listen(lambda text: click.echo(text, err=True)))   # a compile
+    ctx.with_resource(notices.listen(notices.to_terminal))   # "compiling the emulator"
 
 
 def target_note(word: int, address: int) -> str:

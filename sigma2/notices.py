@@ -7,10 +7,12 @@ compile really starts - numba's ``numba:compile`` event, which numba raises only
 cache missed (``sigma2.jit``), and the translator's build of an entry its cache lacks
 (``sigma2.translate``) - never on a guess. The first call in a process hands ``COMPILING`` to
 every listener; later ones say nothing. Without a listener nothing is said (the library is
-silent)."""
+silent). The command lines listen with ``to_terminal``: the notice is for a person waiting at
+a terminal, so a pipe, a log or a test's captured stderr gets nothing from it."""
 from __future__ import annotations
 
 import contextlib
+import sys
 from collections.abc import Callable, Iterator
 
 COMPILING = "compiling the emulator, once per machine: about {seconds} s (more on a busy machine)"
@@ -32,6 +34,18 @@ def listen(callback: Callable[[str], None]) -> Iterator[None]:
         yield
     finally:
         _listeners.remove(callback)
+
+
+def is_terminal() -> bool:
+    """Whether standard error is a terminal."""
+    return bool(getattr(sys.stderr, "isatty", lambda: False)())
+
+
+def to_terminal(text: str) -> None:
+    """The command lines' listener: ``text`` as one line on standard error when it is a
+    terminal (``is_terminal``)."""
+    if is_terminal():
+        print(text, file=sys.stderr, flush=True)
 
 
 def compiling() -> None:

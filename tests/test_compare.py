@@ -84,7 +84,7 @@ def test_json_object():
     r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
-    doc = json.loads(r.output)
+    doc = json.loads(r.stdout)                 # (stderr: a progress line per scenario)
     assert set(doc) == {"ok", "scenarios", "params"} and doc["ok"] is True
     assert doc["params"] == {"surge-step": {}}                 # (issue 21.4: none to set)
     groups = doc["scenarios"]["surge-step"]

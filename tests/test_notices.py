@@ -56,8 +56,10 @@ def test_without_a_listener_the_library_says_nothing(monkeypatch, capsys):
     assert capsys.readouterr() == ("", "") and notices._said == []
 
 
-def test_the_command_line_shows_it_on_stderr(monkeypatch):
+@pytest.mark.parametrize("terminal", [True, False])
+def test_the_command_line_shows_it_on_a_terminal_stderr_only(monkeypatch, terminal):
     monkeypatch.setattr(notices, "_said", [])
+    monkeypatch.setattr(notices, "is_terminal", lambda: terminal)
     original = harness.fly
 
     def compiling_fly(*args, **kwargs):
@@ -66,7 +68,7 @@ def test_the_command_line_shows_it_on_stderr(monkeypatch):
     monkeypatch.setattr(harness, "fly", compiling_fly)
     r = CliRunner().invoke(main, ["fly", "--scenario", "rest", "--seconds", "0.1"])
     assert r.exit_code == 0, r.output
-    assert r.stderr.splitlines()[0].startswith("compiling the emulator, once per machine")
+    assert r.stderr.startswith("compiling the emulator, once per machine") is terminal
     assert "compiling" not in r.stdout
 
 

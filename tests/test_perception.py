@@ -99,7 +99,7 @@ def test_compare_json_lists_false_cues_per_scenario():
     r = CliRunner().invoke(main, ["compare", "--scenario", "aileron-step", "--seconds", "10",
                                   "--json"])
     assert r.exit_code == 0, r.output
-    p = json.loads(r.output)["scenarios"]["aileron-step"]["perceived_motion"]
+    p = json.loads(r.stdout)["scenarios"]["aileron-step"]["perceived_motion"]
     assert p["vestibular_set"] == perception.DEFAULT_SET
     assert set(p["axes"]) == set(perception.AXES)
     assert any(f["axis"] == "fy" for f in p["false_cues"])

@@ -51,18 +51,13 @@ class Commands(click.Group):
             ctx.exit(INTERRUPTED)
 
 
-def notice(text: str) -> None:
-    """A notice of ``sigma2.notices`` (a first compile): one line on stderr."""
-    click.echo(text, err=True)
-
-
 @click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="sigma2-kss747", prog_name="kss747")
 @click.pass_context
 def main(ctx: click.Context) -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
-    ctx.with_resource(notices.listen(notice))    # "compiling the emulator": stderr
+    ctx.with_resource(notices.listen(notices.to_terminal))   # "compiling the emulator"
 
 for _command in (fly.fly_cmd, platform.platform_cmd, view.view_cmd, timing.timing_cmd,
                  compare.compare_cmd, sweep.sweep_cmd, omct.omct_cmd, cache.cache_cmd):
