@@ -16,6 +16,7 @@ from kss747.cli import audit, cache, compare, fly, omct, platform, sweep, timing
 from kss747.cli.common import fails_cleanly, outputs
 from kss747.cli.fly import DEFAULT_SECONDS
 from kss747.cli.summary import ENGINES, format_summary
+from sigma2 import notices
 from sigma2.errors import one_line_warnings
 
 INTERRUPTED = interrupts.INTERRUPTED
@@ -52,9 +53,12 @@ class Commands(click.Group):
 
 
 @click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
-def main() -> None:
+@click.version_option(package_name="sigma2-kss747", prog_name="kss747")
+@click.pass_context
+def main(ctx: click.Context) -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
+    ctx.with_resource(notices.listen(notices.to_terminal))   # "compiling the emulator"
 
 for _command in (fly.fly_cmd, platform.platform_cmd, view.view_cmd, timing.timing_cmd,
                  compare.compare_cmd, audit.audit_cmd, sweep.sweep_cmd, omct.omct_cmd,

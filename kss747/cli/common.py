@@ -1,5 +1,6 @@
 """What every ``kss747`` command shares: typed errors into one line (``fails_cleanly``), the
-aircraft's progress bar, the outputs checked before anything runs, the ``--param`` option."""
+aircraft's progress bar, the outputs checked before anything runs, the ``--param`` option,
+the ``--window`` of a plot."""
 from __future__ import annotations
 
 import functools
@@ -13,7 +14,9 @@ from kss747.aircraft.progress import reporting
 from kss747.errors import Kss747Error, ParameterError
 from kss747.inputs import program_files
 from kss747.outputs import OutputSet
+from kss747.scenarios import MAX_SECONDS
 from sigma2.errors import Sigma2Error, UsageError
+from sigma2.options import Span
 from sigma2.text import printable
 
 
@@ -87,6 +90,23 @@ PARAM = click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
                      help="Set a parameter of the scenario (repeat for several; kss747 fly "
                           "--list shows each scenario's, with its default and values).")
 """The scenario parameters of ``fly``, ``timing`` and ``compare`` (``configured``)."""
+WINDOW = click.option("--window", "span", type=Span(0.0, MAX_SECONDS, "s"), default=None,
+                      metavar="T0:T1", help="Draw the plot from T0 to T1 s of the flight "
+                                            "(e.g. 0.5:6) [default: all of it].")
+"""The time window of the ``fly`` and ``compare`` plots (``window``)."""
+
+
+def window(ctx: click.Context, span, plot, seconds: float):
+    """``span`` (t0, t1) s checked before any run: it needs a plot and must lie within the
+    ``seconds`` flown (usage errors, exit status 2)."""
+    if span is None:
+        return None
+    if not plot:
+        raise click.UsageError("--window is the time window of a plot: give --plot too", ctx)
+    if span[1] > seconds:
+        raise click.BadParameter(f"{span[0]:g}:{span[1]:g} ends after the flight's "
+                                 f"{seconds:g} s", ctx=ctx, param_hint="'--window'")
+    return span
 
 
 def configured(ctx: click.Context, scenario, params: tuple[str, ...]):

@@ -9,11 +9,13 @@ import click
 from kss747 import catalog, compare
 from kss747.cli.common import (
     PARAM,
+    WINDOW,
     configured,
     echo_for,
     fails_cleanly,
     outputs,
     shows_aircraft_progress,
+    window,
     written,
 )
 from kss747.frame import FRAME_S
@@ -30,6 +32,7 @@ from sigma2.options import Real
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
 @click.option("--plot", "plot_dir", type=click.Path(file_okay=False),
               help="Draw the worst cases of each scenario to DIR/compare-NAME.png.")
+@WINDOW
 @click.option("--departures", is_flag=True,
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
@@ -38,10 +41,11 @@ from sigma2.options import Real
 @fails_cleanly
 @shows_aircraft_progress
 def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
-                plot_dir: str | None, departures: bool, params: tuple[str, ...]) -> None:
+                plot_dir: str | None, span, departures: bool, params: tuple[str, ...]) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.
     Exit status 1 when a difference exceeds its bound."""
     check_seconds(seconds)
+    span = window(ctx, span, plot_dir, seconds)
     if scenario == "all" and params:
         raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
                                  "kss747 fly --list shows each one's)", ctx=ctx,
@@ -62,9 +66,14 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                  for s in scenarios}
     with outputs({f"--plot ({name})": path for name, path in paths.items()},
                  catalog.scenario_files(names)) as files:
-        results = {s.name: compare.compare_scenario(s, seconds) for s in scenarios}
+        results = {}
+        for s in scenarios:              # progress on stderr: stdout holds the table / JSON
+            results[s.name] = compare.compare_scenario(s, seconds)
+            click.echo(f"compare: {len(results)} of {len(scenarios)} done: {s.name} "
+                       f"({'within its bounds' if results[s.name].ok else 'NOT within'})",
+                       err=True)
         for name, path in paths.items():
-            compare.plot(results[name], path, write=files.write)
+            compare.plot(results[name], path, write=files.write, window=span)
         say = echo_for(files)
         if as_json:
             say(json.dumps(compare.as_json(results), indent=1))
