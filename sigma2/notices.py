@@ -20,7 +20,7 @@ COMPILING = "compiling the emulator, once per machine: about {seconds} s (more o
 SECONDS = 30
 """s of CPU the first compile took, measured: a cold numba and translation cache, ``kss747 fly
 --scenario aileron-step --seconds 60`` 36 s user (82 s wall at load 4.7 on 2 cores), warm
-4.4 s (docs/speed.md)."""
+4.4 s (README "Set up")."""
 
 _listeners: list[Callable[[str], None]] = []
 _said: list[bool] = []
