@@ -73,7 +73,7 @@ def test_every_numeric_option_of_both_clis_takes_the_one_rule():
                 assert not isinstance(p.type, (click.types.IntParamType,
                                                click.types.FloatParamType)), (command.name, p)
     assert sorted((name, option) for _, name, option, *_ in OPTIONS) == [
-        ("compare", "--seconds"), ("fly", "--seconds"), ("link", "--memory-words"),
+        ("audit", "--seconds"), ("compare", "--seconds"), ("fly", "--seconds"), ("link", "--memory-words"),
         ("omct", "--scale"), ("omct", "--test"), ("run", "--max"), ("run", "--start"),
         ("run", "--until"), ("sweep", "--workers"), ("timing", "--seconds")]
 
@@ -112,7 +112,8 @@ def test_every_numeric_option_accepts_what_a_strict_ascii_parser_gives(option, t
 CHEAP = {"fly": ["fly", "--scenario", "nope"], "timing": ["timing", "--scenario", "nope"],
          "compare": ["compare", "--scenario", "nope"], "sweep": ["sweep", "absent.toml"],
          "run": ["run", "absent.img"], "link": ["link", "absent.obj", "-o", "-"],
-         "omct": ["omct", "--plot", "absent-directory"]}
+         "omct": ["omct", "--plot", "absent-directory"],
+         "audit": ["audit", "--scenario", "nope"]}
 """Command lines that fail (exit status 1) right after their options are parsed."""
 
 
