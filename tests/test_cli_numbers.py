@@ -74,8 +74,8 @@ def test_every_numeric_option_of_both_clis_takes_the_one_rule():
                                                click.types.FloatParamType)), (command.name, p)
     assert sorted((name, option) for _, name, option, *_ in OPTIONS) == [
         ("audit", "--seconds"), ("compare", "--seconds"), ("fly", "--seconds"),
-        ("link", "--memory-words"), ("omct", "--scale"), ("omct", "--test"), ("run", "--max"), ("run", "--start"),
-        ("run", "--until"), ("sweep", "--workers"), ("timing", "--seconds")]
+        ("link", "--memory-words"), ("omct", "--scale"), ("omct", "--test"), ("run", "--max"),
+        ("run", "--start"), ("run", "--until"), ("sweep", "--workers"), ("timing", "--seconds")]
 
 
 NUMBER_TEXT = st.one_of(
