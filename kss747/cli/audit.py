@@ -8,12 +8,10 @@ import click
 from kss747 import audit, catalog, harness
 from kss747.audit import report
 from kss747.cli.common import (
-    PARAM,
     configured,
     echo_for,
-    fails_cleanly,
+    flies_a_scenario,
     outputs,
-    shows_aircraft_progress,
     written,
 )
 from kss747.frame import FRAME_S
@@ -32,10 +30,7 @@ from sigma2.options import Real
 @click.option("--listing", "listing_path", type=click.Path(dir_okay=False),
               help="Write the listings of MAINMN1, MAINMN2, LOOKY, EXEC and MOTOUT annotated "
                    "per line (OV count and kind, headroom of the word stored) to FILE.")
-@PARAM
-@click.pass_context
-@fails_cleanly
-@shows_aircraft_progress
+@flies_a_scenario
 def audit_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
               listing_path: str | None, params: tuple[str, ...]) -> None:
     """The fixed-point audit of a flight: headroom of every variable, overflow and carry

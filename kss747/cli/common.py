@@ -90,6 +90,14 @@ PARAM = click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
                      help="Set a parameter of the scenario (repeat for several; kss747 fly "
                           "--list shows each scenario's, with its default and values).")
 """The scenario parameters of ``fly``, ``timing`` and ``compare`` (``configured``)."""
+
+
+def flies_a_scenario(command):
+    """The frame of a command that flies a scenario (``compare``, ``timing``, ``audit``):
+    ``--param``, the click context, one-line errors (``fails_cleanly``) and the aircraft's
+    progress bar (``shows_aircraft_progress``), applied in that order."""
+    return PARAM(click.pass_context(fails_cleanly(shows_aircraft_progress(command))))
+
 WINDOW = click.option("--window", "span", type=Span(0.0, MAX_SECONDS, "s"), default=None,
                       metavar="T0:T1", help="Draw the plot from T0 to T1 s of the flight "
                                             "(e.g. 0.5:6) [default: all of it].")

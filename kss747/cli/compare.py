@@ -8,13 +8,11 @@ import click
 
 from kss747 import catalog, compare
 from kss747.cli.common import (
-    PARAM,
     WINDOW,
     configured,
     echo_for,
-    fails_cleanly,
+    flies_a_scenario,
     outputs,
-    shows_aircraft_progress,
     window,
     written,
 )
@@ -36,10 +34,7 @@ from sigma2.options import Real
 @click.option("--departures", is_flag=True,
               help="Instead: the effect of each departure of the program from the report on "
                    "the six commands (a Markdown table, docs/DEVIATIONS.md).")
-@PARAM
-@click.pass_context
-@fails_cleanly
-@shows_aircraft_progress
+@flies_a_scenario
 def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
                 plot_dir: str | None, span, departures: bool, params: tuple[str, ...]) -> None:
     """Emulator vs as-programmed vs as-written, every output and state, with derived bounds.

@@ -8,12 +8,10 @@ import click
 from kss747 import catalog, harness
 from kss747 import timing_report as tr
 from kss747.cli.common import (
-    PARAM,
     configured,
     echo_for,
-    fails_cleanly,
+    flies_a_scenario,
     outputs,
-    shows_aircraft_progress,
     written,
 )
 from kss747.frame import FRAME_S
@@ -34,10 +32,7 @@ from sigma2.timing import DEFAULT_TIMING
 @click.option("--listing", "listing_path", type=click.Path(dir_okay=False),
               help="Write the per-source-line profile (the listings of MAINMN1, MAINMN2, LOOKY "
                    "and EXEC with executions and us per frame per line) to FILE.")
-@PARAM
-@click.pass_context
-@fails_cleanly
-@shows_aircraft_progress
+@flies_a_scenario
 def timing_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
                listing_path: str | None, params: tuple[str, ...]) -> None:
     """Modelled CPU time of every frame per program beside the report's Tables 3 and 4."""
