@@ -34,6 +34,7 @@ from kss747 import (
     cues,
     dec_constants,
     harness,
+    notebook,
     perception,
     scenario_params,
     variables,
@@ -101,6 +102,7 @@ class Row:
                 "written_max_si": self.written_max_si}
 
 
+@notebook.summarised(notebook.comparison_summary)
 @dataclass(frozen=True)
 class ScenarioComparison:
     """Everything one scenario's comparison computed (rows by symbol, and the three runs);

@@ -102,3 +102,8 @@ class SweepInterrupted(KeyboardInterrupt):
 
 class AircraftError(Kss747Error):
     """The flight model could not be loaded, trimmed or flown as asked."""
+
+
+class MissingExtraError(Kss747Error, ImportError):
+    """An optional dependency a call needs is not installed (``pandas`` for
+    ``Flight.to_dataframe``): the message names the extra to install."""

@@ -5,8 +5,8 @@
 (``kss747.image``: ``build_image``, ``FRAME_START``, ``FRAME_END``, re-exported here);
 ``input_words`` gives exactly what is written before each frame; ``fly_words`` runs given
 words through the frame protocol. The flight record is ``kss747.flight.Flight``; saving it
-(``npz_bytes``, ``csv_text``, ``columns``, ``metadata``) is ``kss747.flight_files``; both are
-re-exported here.
+(``columns``, ``metadata`` in ``kss747.flight``; ``npz_bytes``, ``csv_text``) is
+``kss747.flight_files``; both are re-exported here.
 """
 from __future__ import annotations
 
@@ -19,8 +19,8 @@ from kss747 import catalog, checks
 from kss747 import image as image_module
 from kss747 import platform as pf
 from kss747 import variables as V
-from kss747.flight import Flight, cab_specific_force, motion_poses
-from kss747.flight_files import columns, csv_text, metadata, npz_bytes
+from kss747.flight import Flight, cab_specific_force, columns, metadata, motion_poses
+from kss747.flight_files import csv_text, npz_bytes
 from kss747.image import (
     ASM_DIR,
     PLACEMENTS,
@@ -220,7 +220,7 @@ def fly(scenario: Scenario | str, seconds: float, *, fast: bool = True, saturate
                   scenario=sc.name, meta=dict(history.meta), history=history,
                   interpreter=_engine(machine, fast), memory=machine.mem.copy(),
                   geometry=geometry, actuator_legs=actuator_legs, achieved=achieved,
-                  profile=machine.profile)
+                  profile=machine.profile, events=machine.events)
 
 
 def __getattr__(name: str) -> int:

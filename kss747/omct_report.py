@@ -30,7 +30,7 @@ DENSE = np.logspace(-1.2, math.log10(30.0), 200)
 """rad/s: where the analytic curves of a Bode plot are drawn."""
 
 
-def unit(test: omct.Test) -> str:
+def _gain_unit(test: omct.Test) -> str:
     """The gain's unit: the output cue's over the input cue's."""
     units = {"rate": "rad/s", "force": "m/s^2"}
     out, inp = units[test.output[0]], units[test.input[0]]
@@ -45,7 +45,7 @@ def amplitude_text(test: omct.Test, scale: float) -> str:
             f"{scale * limit:g} rad/s^2 (A = min(a, limit / omega^2))")
 
 
-def quantisation(result: Result, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _quantisation(result: Result, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(relative gain change, phase change deg) of the emulated response over the
     as-programmed one at each frequency."""
     r = result.responses[n]
@@ -54,7 +54,7 @@ def quantisation(result: Result, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _flags(result: Result, n: int) -> np.ndarray:
-    dg, dp = quantisation(result, n)
+    dg, dp = _quantisation(result, n)
     return (np.abs(dg) > QUANT_FLAG[0]) | (np.abs(dp) > QUANT_FLAG[1])
 
 
@@ -86,7 +86,7 @@ def as_json(result: Result) -> dict:
     for n, per in result.responses.items():
         t = TESTS[n]
         entry = {"name": t.name, "input": t.describe("input"), "output": t.describe("output"),
-                 "gain_unit": unit(t), "amplitude": amplitude_text(t, result.scale),
+                 "gain_unit": _gain_unit(t), "amplitude": amplitude_text(t, result.scale),
                  "frequencies_rad_s": [float(x) for x in w]}
         for model, r in per.items():
             entry[model] = {"gain": r.gain.tolist(), "phase_deg": r.phase_deg.tolist(),
@@ -96,7 +96,7 @@ def as_json(result: Result) -> dict:
         entry["as_written_predicted"] = {"gain": np.abs(h).tolist(),
                                          "phase_deg": np.degrees(np.angle(h)).tolist()}
         if "emulated" in per and "as_programmed" in per:
-            dg, dp = quantisation(result, n)
+            dg, dp = _quantisation(result, n)
             entry["quantisation"] = {"gain_change": dg.tolist(), "phase_change_deg": dp.tolist()}
         tests[str(n)] = entry
     return {"amplitude_scale": result.scale, "tests": tests, "fidelity_1rad_s": fidelity(result),
@@ -116,7 +116,7 @@ def table(result: Result, n: int) -> str:
     w = np.array(result.frequencies)
     h = prediction(t, w)
     lines = [f"test {n}: {t.name}: {t.describe('input')} -> {t.describe('output')}, gain in "
-             f"{unit(t)}",
+             f"{_gain_unit(t)}",
              f"  input: {amplitude_text(t, result.scale)}",
              "  omega  " + "".join(f"{m.replace('_', '-'):>18s}" for m in per)
              + f"{'predicted':>18s}" + ("     quantisation" if "as_programmed" in per
@@ -124,7 +124,7 @@ def table(result: Result, n: int) -> str:
              "  rad/s  " + "        gain   phase" * (len(per) + 1)
              + ("   gain%   deg" if "as_programmed" in per and "emulated" in per else "")]
     quant = "as_programmed" in per and "emulated" in per
-    dg, dp = quantisation(result, n) if quant else (None, None)
+    dg, dp = _quantisation(result, n) if quant else (None, None)
     for k, om in enumerate(w):
         row = f"  {om:6.3f} " + " ".join(_cell(per[m], k) for m in per)
         row += f" {abs(h[k]):9.4g} {math.degrees(np.angle(h[k])):7.1f}"
@@ -173,5 +173,5 @@ def plot(result: Result, paths: dict[int, str], write=None) -> None:
         curves["prediction"] = prediction(t, DENSE)
         curves["continuous"] = prediction(t, DENSE, "continuous")
         plots.plot_bode(path, w, curves, f"OMCT test {n}: {t.name} ({t.describe('input')} -> "
-                        f"{t.describe('output')})", unit(t), DENSE, write=write)
+                        f"{t.describe('output')})", _gain_unit(t), DENSE, write=write)
 

@@ -1,10 +1,10 @@
-"""Modelled CPU time of a flight beside the seed's Tables 3 and 4 (issue 12).
+"""Modelled CPU time of a flight beside the seed's Tables 3 and 4 (docs/timing.md).
 
 Inputs, all from one flight (nothing here runs the machine): the per-frame counters per program
 (``counts[frame, range, counter]``, counters in ``sigma2`` order: instructions, memory cycles,
 MULs, DIVs, shift positions), the per-address profile of the same run (``profile[address,
 counter]``, summed over the frames) with the memory it ran, the path of each frame, and a
-``sigma2.timing.TimingModel`` (ISA.md 8: an assumption, named in every report).
+``sigma2.timing.TimingModel`` (docs/isa.md#timing: an assumption, named in every report).
 
 - ``load_tables``: the report's Tables 3 and 4 as printed (``kss747/data/timing_tables.json``);
 - ``band_statistics``: the Table 3 layout, band k = the frames whose index is k mod 16;
@@ -27,7 +27,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from kss747 import checks, output_timing, scenario_params
+from kss747 import checks, notebook, output_timing, scenario_params
 from kss747.errors import TimingReportError
 from kss747.frame import FRAME_S
 from kss747.harness import Flight, build_image
@@ -51,7 +51,7 @@ QUANTISATION_NOTE = (
     "figures are multiples of 0.5 ms too, so the average was quantised as well. Default: floor "
     "per frame, and floor of the mean of the quantised frames.")
 SENSITIVITY_PARAMETERS = tuple(f.name for f in fields(TimingModel))
-"""The TimingModel parameters (ISA.md 8): cycle_us, mul_extra_us, div_extra_us,
+"""The TimingModel parameters (docs/isa.md#timing): cycle_us, mul_extra_us, div_extra_us,
 shift_us_per_count."""
 
 
@@ -157,7 +157,7 @@ def frame_paths(freeze, hold, return_to_ground, on_ground) -> np.ndarray:
 # ---------------------------------------------------------------- instruction classes
 @dataclass(frozen=True)
 class ClassRow:
-    """One instruction class (ISA.md 2): executions, memory cycles and time per frame."""
+    """One instruction class (docs/isa.md#classes): executions, memory cycles and time per frame."""
 
     mnemonic: str
     executions: float
@@ -225,6 +225,7 @@ def sensitivity(model: TimingModel, counts: np.ndarray, target_us: float) -> dic
 
 
 # ---------------------------------------------------------------- the report
+@notebook.summarised(notebook.timing_summary)
 @dataclass(frozen=True)
 class TimingReport:
     """Everything ``kss747 timing`` prints or writes, computed from one flight."""

@@ -1,15 +1,16 @@
-"""The readable reference interpreter: ``step()`` executes one instruction (ISA.md 3-7).
+"""The readable reference interpreter: ``step()`` executes one instruction
+(docs/isa.md#effective-address).
 
 It decodes with ``isa.decode``, checks and finds the operand with one small function per kind
 (``PREPARE``), and executes with ``semantics.execute``, the one statement of what each
-instruction does, which the compiled engines compile in. The [A] rules of ISA.md are tagged
-``[A: <key>]`` at their one place here, in ``semantics.py`` or in ``alu.py`` (see
+instruction does, which the compiled engines compile in. The [A] rules of docs/isa.md#evidence are
+tagged ``[A: <key>]`` at their one place here, in ``semantics.py`` or in ``alu.py`` (see
 ``isa.ASSUMPTIONS``). ``fast.py`` and the translator decode on their own (``predecode.py``) and
 must agree with this module bit for bit; the differential tests hold them to that.
 
-Fault discipline (ISA.md 7): all checks that can fault (fetch, undefined word, indirect pointer
-and operand address outside memory, direct-control code with no handler) happen before any state
-changes, so a ``MachineFault`` leaves the machine exactly as it was.
+Fault discipline (docs/isa.md#fault-atomic): all checks that can fault (fetch, undefined word,
+indirect pointer and operand address outside memory, direct-control code with no handler) happen
+before any state changes, so a ``MachineFault`` leaves the machine exactly as it was.
 """
 from __future__ import annotations
 
@@ -33,7 +34,7 @@ def fault(p: int, word: int, reason: str) -> MachineFault:
     return MachineFault(p, word, disassemble(word), reason)
 
 
-# ------------------------------------------------------------------ addressing (ISA.md 3)
+# ------------------------------------------------------- addressing (docs/isa.md#effective-address)
 def effective_address(m: MachineState, p: int, dec: isa.Decoded) -> int:
     """EA of a memory-reference word at ``p``: base (P-relative, page zero or X2), one level of
     indirection [A: single-indirection], then post-indexing by X1; all mod 2^16."""
@@ -93,22 +94,24 @@ PREPARE = {isa.KIND_MEMORY: prepare_memory, isa.KIND_JUMP: prepare_jump,
 
 
 # ------------------------------------------------------------------ the step
-def execute(m: MachineState, handler: int, word: int, ea: int) -> int:
-    """``semantics.execute`` on the machine's registers (P already P_instr + 1), its store
-    written; returns the shift positions (for the timing model)."""
+def execute(m: MachineState, handler: int, word: int, ea: int) -> tuple[int, int]:
+    """``semantics.execute_counted`` on the machine's registers (P already P_instr + 1), its
+    store written; returns the shift positions (for the timing model) and the events (for a
+    profile, ``semantics.EVENTS``)."""
     regs, flags = m.regs, m.flags
     ew = int(m.mem[ea]) if handler in semantics.READS else 0
     (regs[P], regs[L], regs[T], regs[X1], regs[X2], regs[E], regs[A], flags[OV], flags[C], store,
-     positions) = semantics.execute(handler, word, ea, ew, *(int(regs[r]) for r in REGISTERS),
-                                    int(flags[OV]), int(flags[C]))
+     positions, events) = semantics.execute_counted(
+        handler, word, ea, ew, *(int(regs[r]) for r in REGISTERS), int(flags[OV]),
+        int(flags[C]))
     if handler in semantics.STORES:
         m.mem[ea] = store
-    return positions
+    return positions, events
 
 
 def step(m: MachineState) -> StepCost:
-    """Execute the instruction at P (ISA.md 5: P ← P_instr + 1 before the instruction acts);
-    return what it added to the counters (``Counter`` order)."""
+    """Execute the instruction at P (docs/isa.md#p-advance: P ← P_instr + 1 before the instruction
+    acts); return what it added to the counters (``Counter`` order)."""
     p = m.p
     if p >= m.memory_words:
         raise MachineFault(p, None, "", f"instruction fetch outside memory "
@@ -121,13 +124,14 @@ def step(m: MachineState) -> StepCost:
     m.regs[P] = (p + 1) & isa.WORD_MASK
     if callable(handler):               # the embedding program's direct-control handler
         handler(m)
-        positions = 0
+        positions = events = 0
     else:
-        positions = execute(m, handler, word, ea)
+        positions, events = execute(m, handler, word, ea)
     cost = (1, instruction_cycles(dec), dec.op == isa.OP_MUL, dec.op == isa.OP_DIV, positions)
     m.counts += cost
     if m.profile is not None:
         m.profile[p] += cost
+        m.events[p] += [(events >> k) & 1 for k in range(semantics.N_EVENTS)]
     return cost
 
 

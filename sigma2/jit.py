@@ -21,10 +21,10 @@ import hashlib
 import sys
 from pathlib import Path
 
-from numba.core import caching
+from numba.core import caching, event
 from numba.extending import register_jitable
 
-from sigma2 import alu, isa, job, predecode, semantics
+from sigma2 import alu, isa, job, notices, predecode, semantics
 
 CACHE_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl   # numba < 0.60: private
 
@@ -68,6 +68,20 @@ class StampedLocator(caching._CacheLocator):
 
 CACHE_IMPL._locator_classes.insert(0, StampedLocator)
 
+
+class CompileNotice(event.Listener):
+    """numba's ``numba:compile`` event, which it raises only once its cache missed:
+    ``notices.compiling`` (a command line's "compiling the emulator" line)."""
+
+    def on_start(self, ev) -> None:
+        notices.compiling()
+
+    def on_end(self, ev) -> None:
+        pass
+
+
+event.register("numba:compile", CompileNotice())
+
 KERNEL_MODULES = (alu, isa, predecode, semantics, sys.modules[__name__])
 """The modules whose functions (and numba set-up) are compiled into every engine: stamp them
 all."""
@@ -78,5 +92,5 @@ FRAME_STEPS = (job.begin_frame, job.end_frame)
 """A frame's start and end, compiled into both loops (whose caches ``fast.py`` and
 ``translate.py`` stamp with ``job.py``)."""
 for _kernel in KERNELS + FRAME_STEPS + (semantics.read_register, semantics.write_register,
-                                        semantics.execute):
+                                        semantics.execute, semantics.execute_counted):
     register_jitable(forceinline=True)(_kernel)

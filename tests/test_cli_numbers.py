@@ -1,7 +1,7 @@
-"""Issue 19 point 5: one number rule for every numeric option of both CLIs (``sigma2.options``
-over ``sigma2.text``): ASCII decimal notation (hexadecimal for addresses), blanks around it
-allowed, in range, else a usage error (exit status 2) - `--seconds 1_0` and Arabic-Indic digits
-were taken by fly, timing and compare, `--workers 1_0` by sweep.
+"""The number rule (docs/reliability.md#numbers): one number rule for every numeric option of both
+CLIs (``sigma2.options`` over ``sigma2.text``): ASCII decimal notation (hexadecimal for addresses),
+blanks around it allowed, in range, else a usage error (exit status 2) - `--seconds 1_0` and
+Arabic-Indic digits were taken by fly, timing and compare, `--workers 1_0` by sweep.
 
 The fuzz tests hold every numeric option against a strict ASCII parser written here on its own
 terms (``reference``): what the option accepts is what that parser gives, what it refuses is a
@@ -73,9 +73,9 @@ def test_every_numeric_option_of_both_clis_takes_the_one_rule():
                 assert not isinstance(p.type, (click.types.IntParamType,
                                                click.types.FloatParamType)), (command.name, p)
     assert sorted((name, option) for _, name, option, *_ in OPTIONS) == [
-        ("compare", "--seconds"), ("fly", "--seconds"), ("link", "--memory-words"),
-        ("omct", "--scale"), ("omct", "--test"), ("run", "--max"), ("run", "--start"),
-        ("run", "--until"), ("sweep", "--workers"), ("timing", "--seconds")]
+        ("audit", "--seconds"), ("compare", "--seconds"), ("fly", "--seconds"),
+        ("link", "--memory-words"), ("omct", "--scale"), ("omct", "--test"), ("run", "--max"),
+        ("run", "--start"), ("run", "--until"), ("sweep", "--workers"), ("timing", "--seconds")]
 
 
 NUMBER_TEXT = st.one_of(
@@ -112,7 +112,8 @@ def test_every_numeric_option_accepts_what_a_strict_ascii_parser_gives(option, t
 CHEAP = {"fly": ["fly", "--scenario", "nope"], "timing": ["timing", "--scenario", "nope"],
          "compare": ["compare", "--scenario", "nope"], "sweep": ["sweep", "absent.toml"],
          "run": ["run", "absent.img"], "link": ["link", "absent.obj", "-o", "-"],
-         "omct": ["omct", "--plot", "absent-directory"]}
+         "omct": ["omct", "--plot", "absent-directory"],
+         "audit": ["audit", "--scenario", "nope"]}
 """Command lines that fail (exit status 1) right after their options are parsed."""
 
 

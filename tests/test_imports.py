@@ -1,6 +1,6 @@
-"""No import cycles in sigma2 or kss747 (DEVELOPERS.md: "No import cycles (not even function-level
-ones)"): every ``import`` statement of every module, at module level or inside a function, is an
-edge; the graph must have no cycle."""
+"""No import cycles in sigma2 or kss747, not even function-level ones
+(docs/how-to-change.md#no-import-cycles): every ``import`` statement of every module, at module
+level or inside a function, is an edge; the graph must have no cycle."""
 from __future__ import annotations
 
 import ast
@@ -117,7 +117,7 @@ def test_no_import_cycles():
 
 
 def test_jsbsim_is_imported_only_to_fly_a_flown_scenario():
-    """Issue 20 point 3: ``import kss747.harness`` and a kinematic flight leave JSBSim out (the
+    """``import kss747.harness`` and a kinematic flight leave JSBSim out (the
     catalog names the flown scenarios without it); flying a flown scenario brings it in. The
     flight cache keys on the jsbsim version read without importing it."""
     script = ("import sys\nfrom kss747 import cli, harness\nharness.fly('aileron-step', 1)\n"
@@ -136,8 +136,9 @@ DEFERRED = {"kss747.cli": "Ctrl-C is handled while the command's modules import 
             "pyarrow": "optional extra [parquet]", "pyarrow.parquet": "[parquet]",
             "matplotlib": "matplotlib", "matplotlib.pyplot": "matplotlib",
             "matplotlib.backend_bases": "matplotlib", "matplotlib.text": "matplotlib",
-            "matplotlib.transforms": "matplotlib"}
-"""The modules a function may import (issue 20 point 3: imports at the top of modules, except
+            "matplotlib.transforms": "matplotlib", "matplotlib.figure": "matplotlib",
+            "pandas": "optional extra [pandas]"}
+"""The modules a function may import (docs/how-to-change.md#habits: imports at the top, except
 a heavy optional dependency deferred on purpose), and why."""
 
 
@@ -168,9 +169,9 @@ def test_imports_inside_functions_are_commented_deferrals():
 
 
 def test_no_test_module_imports_another():
-    """Issue 20 point 4: what several test modules share is a fixture of ``tests/conftest.py``
-    or a module of ``tests/helpers`` (or a helper module such as ``tests/interrupting.py``),
-    never another test module."""
+    """docs/how-to-change.md#habits: what several test modules share is a fixture of
+    ``tests/conftest.py`` or a module of ``tests/helpers`` (or a helper module such as
+    ``tests/interrupting.py``), never another test module."""
     tests = {p.stem for p in (ROOT / "tests").glob("test_*.py")}
     bad = []
     for path in sorted((ROOT / "tests").rglob("*.py")):

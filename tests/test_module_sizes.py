@@ -1,4 +1,4 @@
-"""Issue 20 point 3 / the team's style: no module of ``sigma2`` or ``kss747`` is over 450 lines,
+"""docs/how-to-change.md#habits: no module of ``sigma2`` or ``kss747`` is over 450 lines,
 except the data tables named here (none today: ``kss747/variables.py``, the variables table,
 is exactly 450)."""
 from __future__ import annotations

@@ -81,8 +81,8 @@ def test_aileron_step_roll_entry_gives_a_false_lateral_cue():
 
 def test_cues_are_the_cabs_achieved_motion_commanded_beside():
     """The simulator side is cues.flight_cab: the cab motion the base achieves (Flight.achieved,
-    issue 22 point 5); cues.cab is the commanded one, Flight.cab_specific_force and the body
-    rates of MYAWSM, MPITCHSM, MROLLSM. The assessment names its source."""
+    docs/motion-base.md#achieved); cues.cab is the commanded one, Flight.cab_specific_force and the
+    body rates of MYAWSM, MPITCHSM, MROLLSM. The assessment names its source."""
     f = harness.fly("aileron-step", 5.0)
     c = cues.flight_cab(f)
     assert c.source == cues.SOURCE_ACHIEVED
@@ -99,7 +99,7 @@ def test_compare_json_lists_false_cues_per_scenario():
     r = CliRunner().invoke(main, ["compare", "--scenario", "aileron-step", "--seconds", "10",
                                   "--json"])
     assert r.exit_code == 0, r.output
-    p = json.loads(r.output)["scenarios"]["aileron-step"]["perceived_motion"]
+    p = json.loads(r.stdout)["scenarios"]["aileron-step"]["perceived_motion"]
     assert p["vestibular_set"] == perception.DEFAULT_SET
     assert set(p["axes"]) == set(perception.AXES)
     assert any(f["axis"] == "fy" for f in p["false_cues"])

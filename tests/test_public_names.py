@@ -1,8 +1,8 @@
-"""Issue 20 point 3: no two public things with one name. ``tools/public_names.py`` lists the
-public ``def``/``class`` names that more than one module of sigma2 and kss747 defines; the ones
-left today are ``ALLOWED`` (mostly a module's verb called through its module: ``omct.run``,
-``washout.run``), and this test fails on any new one, and on an allowed one that is gone (so
-that the list only shrinks)."""
+"""docs/how-to-change.md#habits: no two public things with one name.
+``tools/public_names.py`` lists the public ``def``/``class`` names that more than one module of
+sigma2 and kss747 defines; the ones left today are ``ALLOWED`` (mostly a module's verb called
+through its module: ``omct.run``, ``washout.run``), and this test fails on any new one, and on
+an allowed one that is gone (so that the list only shrinks)."""
 from __future__ import annotations
 
 import sys
@@ -18,7 +18,7 @@ assemble_lines body_rates cache_directory check check_output clear compare descr
 execute fails_cleanly fit flight fly format_text gains held image_text limit link main names
 parameters parse plot results return_to_ground run signed table text unpack
 """.split())
-"""Names defined in several modules when the rule came (issue 20); Flight, Run, csv_text and
+"""Names defined in several modules when the rule came; Flight, Run, csv_text and
 written were made one each (aircraft.model.Session, reference.ModelRun, sweep.table_csv,
 cli.common.note_written)."""
 

@@ -1,4 +1,5 @@
-"""Public names defined in more than one module of ``sigma2`` and ``kss747`` (issue 20 point 3).
+"""Public names defined in more than one module of ``sigma2`` and ``kss747``
+(docs/how-to-change.md#habits).
 
 A public thing is a module-level ``def`` or ``class`` whose name does not start with ``_``;
 re-exports (imports) do not count. ``python tools/public_names.py`` prints every name defined

@@ -24,7 +24,7 @@ from kss747.scenarios import History, Scenario
 
 def _flown(name: str, seconds: float, params: Mapping[str, object]) -> History:
     """The history of flown scenario ``name`` (``kss747.aircraft.flown.fly``)."""
-    from kss747.aircraft import flown  # deferred: JSBSim is loaded only to fly (issue 20)
+    from kss747.aircraft import flown  # deferred: JSBSim is loaded only to fly
     return flown.fly(name, seconds, **params)
 
 

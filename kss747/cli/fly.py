@@ -5,9 +5,10 @@ import sys
 
 import click
 
-from kss747 import catalog, harness, plots, scenario_params
+from kss747 import catalog, flight_plots, harness, plots, scenario_params
 from kss747.cli.common import (
     PARAM,
+    WINDOW,
     alone,
     configured,
     echo_for,
@@ -15,6 +16,7 @@ from kss747.cli.common import (
     note_written,
     outputs,
     shows_aircraft_progress,
+    window,
 )
 from kss747.cli.summary import format_summary
 from kss747.frame import FRAME_S
@@ -35,7 +37,11 @@ DEFAULT_SECONDS = 60.0
 @click.option("--out", type=click.Path(dir_okay=False), help="Save the flight (.npz).")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="Save it as CSV.")
 @click.option("--plot", type=click.Path(dir_okay=False),
-              help="Draw the Fig. 1-style figure (format from the suffix, e.g. .png).")
+              help="Draw the flight's figure (format from the suffix, e.g. .png).")
+@WINDOW
+@click.option("--layout", type=click.Choice(flight_plots.LAYOUTS), default="full",
+              show_default=True, help="The plot: every axis, or the report's Fig. 1 (bank, "
+                                      "roll rate, roll acceleration) with the roll limits.")
 @click.option("--reference", is_flag=True, help="Run the reference interpreter (cpu.py).")
 @click.option("--saturate", is_flag=True,
               help="Clip inputs outside their word's range and report the frames "
@@ -48,8 +54,8 @@ DEFAULT_SECONDS = 60.0
 @fails_cleanly
 @shows_aircraft_progress
 def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None,
-            out: str | None, csv_path: str | None, plot: str | None, reference: bool,
-            saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
+            out: str | None, csv_path: str | None, plot: str | None, span, layout: str,
+            reference: bool, saturate: bool, params: tuple[str, ...], list_only: bool) -> None:
     """Fly the main job: MAINMN1 then MAINMN2 (1975) every 50 ms frame on the emulated
     Sigma 2, fed by a scenario, the six commands turned into leg lengths."""
     scenario = catalog.get(catalog.DEFAULT if scenario_name is None else scenario_name)
@@ -64,6 +70,9 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
     if seconds is not None:
         check_seconds(seconds)
     seconds = seconds if seconds is not None else scenario.seconds or DEFAULT_SECONDS
+    span = window(ctx, span, plot, seconds)
+    if layout != "full" and not plot:
+        raise click.UsageError("--layout is the layout of a plot: give --plot too", ctx)
     inputs = catalog.scenario_files([] if scenario_name is None else [scenario_name])
     with outputs({"--out": out, "--csv": csv_path, "--plot": plot}, inputs) as files:
         if plot:
@@ -74,7 +83,8 @@ def fly_cmd(ctx: click.Context, scenario_name: str | None, seconds: float | None
         if csv_path:
             files.write(csv_path, harness.csv_text(flight))
         if plot:
-            plots.plot_flight(plot, flight, write=files.write)
+            flight_plots.plot_flight(plot, flight, write=files.write, window=span,
+                                     layout=layout)
         echo_for(files)(format_summary(flight))
         files.commit()
     note_written(out, csv_path)

@@ -16,7 +16,7 @@ def view(*args):
 
 def saved_flight(path, scenario="aileron-step", seconds=20.0, achieved_motion=False):
     """A flight as ``kss747 fly --out`` saves it; without ``achieved_motion`` its ``achieved_``
-    arrays left out (a file of ``fly`` before issue 22, or of another tool)."""
+    arrays left out (a file of an older ``fly``, or of another tool)."""
     path.write_bytes(harness.npz_bytes(harness.fly(scenario, seconds)))
     if not achieved_motion:
         a = arrays(path)
