@@ -1,4 +1,5 @@
-"""The OCR extractor ``sigma2.asm.appendix_b``: it must read what Appendix B prints, no more.
+"""The OCR extractor ``kss747.transcription.appendix_b``: it must read what Appendix B prints,
+no more.
 
 These tests hold the parser to the seed copy in ``asm/original/`` and to small synthetic pages
 with the OCR's quirks (tabs vs blanks, fences, bullets, torn columns).
@@ -9,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from sigma2.asm import appendix_b as ab
+from kss747.transcription import appendix_b as ab
 
 ROOT = Path(__file__).resolve().parent.parent
 SEED = ROOT / ab.SEED
@@ -17,7 +18,7 @@ SEED = ROOT / ab.SEED
 
 @pytest.fixture(scope="module")
 def parts():
-    return ab.parse(SEED)
+    return ab.read_appendix_b(SEED)
 
 
 @pytest.mark.parametrize("text, kind, loc, word, flag, rest", [
@@ -127,7 +128,7 @@ def test_synthetic_page(tmp_path):
         "APPENDIX B, PART 2",
         "1 * X",
     ]), encoding="utf-8")
-    parts = ab.parse(seed)
+    parts = ab.read_appendix_b(seed)
     p1 = parts[1]
     assert [(r.line, r.kind) for r in p1.records] == [(1, "none"), (2, "word"), (3, "none"),
                                                       (4, "word"), (5, "word")]

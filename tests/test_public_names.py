@@ -13,10 +13,10 @@ sys.path.insert(0, str(ROOT / "tools"))
 import public_names  # noqa: E402
 
 ALLOWED = frozenset("""
-OutputSet Parameter Plan Response Result Row Symbol Tables achieved address as_json
-assemble_lines body_rates cache_directory check check_output clear compare describe encode
+OutputSet  Plan Response Result   Tables achieved address as_json
+assemble_lines body_rates cache_directory check check_output clear  describe encode
 execute fails_cleanly fit flight fly format_text gains held image_text limit link main names
-parameters parse plot results return_to_ground run signed table text unpack
+parameters  plot results return_to_ground run signed table text unpack
 """.split())
 """Names defined in several modules when the rule came; Flight, Run, csv_text and
 written were made one each (aircraft.model.Session, reference.ModelRun, sweep.table_csv,

@@ -214,11 +214,11 @@ def test_si_values(k):
 
 def test_table2_data_is_the_report_as_printed():
     """kss747/data/table2.json (shipped with the package) is Table 2 exactly as the OCR of the
-    report prints it (sigma2.asm.appendix_b reads the OCR text in the repository)."""
+    report prints it (kss747.transcription.appendix_b reads the OCR text in the repository)."""
     import json
     from pathlib import Path
 
-    from sigma2.asm import appendix_b
+    from kss747.transcription import appendix_b
     root = Path(__file__).resolve().parent.parent
     printed = {p.name: [p.si, p.program]
                for p in appendix_b.table2(root / "asm" / "original" / "baarspul-1975.txt")}

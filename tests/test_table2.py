@@ -13,9 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from sigma2.asm import appendix_b as ab
+from kss747.transcription import appendix_b as ab
+from kss747.transcription import errata as tr
 from sigma2.asm import assemble_file
-from sigma2.asm import transcription as tr
 from sigma2.isa import signed
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -105,5 +105,5 @@ def test_table3_instruction_is_at_its_printed_line(row, programs):
     text = f"{st.line.mnemonic.text} {st.line.operand.text}"
     assert " ".join(text.split()) == " ".join(row.assembled.strip("`").split())
     assert f"{st.loc:04X}" == row.loc
-    printed = ab.parse(SEED)[row.part].numbered()[int(row.line)]
+    printed = ab.read_appendix_b(SEED)[row.part].numbered()[int(row.line)]
     assert printed.loc == row.loc and printed.word == f"{st.words[0].word:04X}"

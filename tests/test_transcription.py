@@ -2,7 +2,7 @@
 
 The printed object words, locations, flags, EQU/END values and symbol-table entries are
 extracted from the OCR text itself (``asm/original/baarspul-1975.txt`` via
-``sigma2.asm.appendix_b``);
+``kss747.transcription.appendix_b``);
 the three sources are assembled; every printed item must equal what we assemble or be explained by
 a row of ``asm/ERRATA.md`` (same part, line, field, OCR text and assembled text). Rows that explain
 nothing fail too. The tally is printed (``pytest -s`` shows it).
@@ -16,10 +16,10 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
+from kss747.transcription import appendix_b as ab
+from kss747.transcription import errata as tr
 from sigma2 import isa
-from sigma2.asm import appendix_b as ab
 from sigma2.asm import assemble_file
-from sigma2.asm import transcription as tr
 from sigma2.cli import main as sigma2_main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -64,7 +64,7 @@ def test_every_printed_item_is_reproduced_or_explained(checked):
 def test_all_printed_words_were_compared(checked):
     """Every word record the OCR prints is in the tally (none skipped)."""
     tallies, _, _, _ = checked
-    printed = sum(len(p.words()) for p in ab.parse(SEED).values())
+    printed = sum(len(p.words()) for p in ab.read_appendix_b(SEED).values())
     t = tallies["word"]
     assert t.matched + t.corrected + len(t.unexplained) == printed
 
@@ -89,14 +89,14 @@ def test_the_check_can_fail(tmp_path):
     assert "MUL    KP1 " in text
     src.write_text(text.replace("MUL    KP1 ", "MUL    KP2 ", 1))
     rows = tr.load_errata(ERRATA)
-    part1 = ab.parse(SEED)[1]
-    cmp = tr.compare(part1, assemble_file(src), rows)
+    part1 = ab.read_appendix_b(SEED)[1]
+    cmp = tr.compare_part(part1, assemble_file(src), rows)
     tallies, _ = tr.explain([cmp], rows)
     bad = [d for t in tallies.values() for d in t.unexplained]
     assert [(d.line, d.field) for d in bad] == [("171", "word")]
     # an ERRATA row removed: its difference becomes unexplained
     rows2 = [r for r in rows if not (r.part == 1 and r.line == "83" and r.field == "word")]
-    cmp = tr.compare(part1, assemble_file(ROOT / "asm" / "MAINMN1.asm"), rows2)
+    cmp = tr.compare_part(part1, assemble_file(ROOT / "asm" / "MAINMN1.asm"), rows2)
     tallies, _ = tr.explain([cmp], rows2)
     assert [(d.line, d.printed, d.assembled) for t in tallies.values() for d in t.unexplained] == [
         ("83", "703E", "7D3E")]
@@ -106,7 +106,7 @@ def test_missing_page_fills_the_hole_exactly():
     """The reconstructed lines 565-601 (docs/kss-system.md#missing-page): 22 words at 015B..0170,
     starting at the label G03 that the printed symbol table and `BAN G03` point to, ending `STA
     BYDD`; the next printed line (608, `MUL KY12`) keeps its printed location."""
-    part1 = ab.parse(SEED)[1]
+    part1 = ab.read_appendix_b(SEED)[1]
     printed = part1.numbered()
     asm = assemble_file(ROOT / "asm" / "MAINMN1.asm")
     page = [s for s in asm.statements if s.seq is not None and 565 <= s.seq <= 601]
@@ -137,7 +137,7 @@ def test_listing_is_numbered_and_paged_like_appendix_b():
         assert "0 ERRORS" in res.output
         asm = assemble_file(ROOT / src)
         seq_loc = {s.seq: s.loc for s in asm.statements if s.seq is not None and s.words}
-        part = ab.parse(SEED)[num]
+        part = ab.read_appendix_b(SEED)[num]
         for rec in part.records:
             if not rec.in_sequence:
                 continue
@@ -190,7 +190,8 @@ def test_missing_page_computes_appendix_a(tmp_path):
     asm = assemble_file(ROOT / "asm" / "MAINMN1.asm")
     sym = {k: v for k, (v, _) in asm.symbol_table().items()}
     base = 0x2000
-    start, end = base + sym["G03"], base + ab.hex_value(ab.parse(SEED)[1].numbered()[608].loc)
+    line_608 = ab.read_appendix_b(SEED)[1].numbered()[608]
+    start, end = base + sym["G03"], base + ab.hex_value(line_608.loc)
     rng = np.random.default_rng(1975)
     worst = 0.0
     for _ in range(100):
@@ -236,7 +237,7 @@ def test_every_text_change_has_a_row():
         if r.field in ("text", "reconstructed"):
             covered.setdefault(r.part, set()).update(_line_set(r.line))
     silent = []
-    for num, part in ab.parse(SEED).items():
+    for num, part in ab.read_appendix_b(SEED).items():
         asm = assemble_file(ROOT / tr.PART_SOURCES[num])
         ours = {s.seq: _norm(s.text) for s in asm.statements if s.seq is not None}
         for rec in part.records:
@@ -283,7 +284,7 @@ def test_every_changed_word_is_named_by_its_row():
     import difflib
     rows = [r for r in tr.load_errata(ERRATA) if r.field in ("text", "reconstructed")]
     unnamed = []
-    for num, part in ab.parse(SEED).items():
+    for num, part in ab.read_appendix_b(SEED).items():
         asm = assemble_file(ROOT / tr.PART_SOURCES[num])
         ours = {s.seq: _norm(s.text) for s in asm.statements if s.seq is not None}
         for rec in part.records:

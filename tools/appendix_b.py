@@ -5,8 +5,8 @@
     python tools/appendix_b.py --check     the tally (exit 1 on anything unexplained)
     python tools/appendix_b.py --draft     draft ERRATA rows for the unexplained differences
 
-A thin command line over ``sigma2.asm.appendix_b`` (the OCR extractor) and
-``sigma2.asm.transcription`` (the comparison with ``asm/*.asm`` and ``asm/ERRATA.md``), run on
+A thin command line over ``kss747.transcription.appendix_b`` (the OCR extractor) and
+``kss747.transcription.errata`` (the comparison with ``asm/*.asm`` and ``asm/ERRATA.md``), run on
 the checkout this file is in.
 """
 from __future__ import annotations
@@ -15,8 +15,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from sigma2.asm.appendix_b import SEED, parse
-from sigma2.asm.transcription import check_all, draft_rows
+from kss747.transcription.appendix_b import SEED, read_appendix_b
+from kss747.transcription.errata import check_all, draft_rows
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -38,7 +38,7 @@ def print_check(seed: Path) -> int:
 
 
 def print_parts(seed: Path, only: int | None, symbols: bool) -> None:
-    for num, part in sorted(parse(seed).items()):
+    for num, part in sorted(read_appendix_b(seed).items()):
         if only and num != only:
             continue
         if symbols:

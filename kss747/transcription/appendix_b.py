@@ -5,10 +5,10 @@ on others, markdown code fences and ``$...$`` maths wrapped around lines, pages 
 emitted the numbered columns (line, location, word, flag) as one block and the source text as a
 separate block further down, stray page numbers, bullets for ``*``, O/0 and I/1 and B/8
 confusions.  This module does not repair any of it: it extracts, per part, exactly what is
-printed, so that ``transcription.py`` can hold the assembled transcriptions against it.  Every
+printed, so that ``errata.py`` can hold the assembled transcriptions against it.  Every
 difference must then be explained by a row of ``asm/ERRATA.md``.
 
-What ``parse(seed)`` extracts, per part (1 = MAINMN1, 2 = MAINMN2, 3 = the X-REF block):
+What ``read_appendix_b(seed)`` extracts, per part (1 = MAINMN1, 2 = MAINMN2, 3 = the X-REF block):
 
 * ``records``: one per printed listing line that begins with a line number: the line number,
   the printed location, object word and flag (as the raw 4-character tokens, e.g. ``'7486'``,
@@ -18,8 +18,8 @@ What ``parse(seed)`` extracts, per part (1 = MAINMN1, 2 = MAINMN2, 3 = the X-REF
   ``kind`` says what the hex fields are: ``'word'`` (location + object word), ``'loc'``
   (location only, e.g. ``RES``), ``'value'`` (a value + flag with no location: ``EQU``, ``END``)
   or ``'none'``.
-* ``symbols``: the printed symbol table, one ``Symbol(name, value, flag, line)`` per entry, in
-  printed order, names as printed (``MR0LLDL``, ``L00KYSIN``).
+* ``symbols``: the printed symbol table, one ``PrintedSymbol(name, value, flag, line)`` per
+  entry, in printed order, names as printed (``MR0LLDL``, ``L00KYSIN``).
 
 ``table2(seed)`` reads Table 2: the K-parameters and their program values. The seed is the OCR
 file (``SEED`` in a checkout of the repository); the command line is ``tools/appendix_b.py``.
@@ -59,7 +59,7 @@ class Record:
 
 
 @dataclass
-class Symbol:
+class PrintedSymbol:
     name: str
     value: str           # raw printed token
     flag: str
@@ -70,7 +70,7 @@ class Symbol:
 class Part:
     number: int
     records: list[Record] = field(default_factory=list)
-    symbols: list[Symbol] = field(default_factory=list)
+    symbols: list[PrintedSymbol] = field(default_factory=list)
     lines: list[tuple[int, str]] = field(default_factory=list)   # (seed line, cleaned text)
 
     def numbered(self) -> dict[int, Record]:
@@ -128,7 +128,7 @@ def parse_record(part: int, text: str, seed_line: int) -> Record | None:
     return Record(part, number, kind, loc, word, flag, rest, seed_line)
 
 
-def parse(seed: Path | str) -> dict[int, Part]:
+def read_appendix_b(seed: Path | str) -> dict[int, Part]:
     """Parse the three parts of Appendix B from the seed text."""
     parts: dict[int, Part] = {}
     current: Part | None = None
@@ -152,7 +152,7 @@ def parse(seed: Path | str) -> dict[int, Part]:
             if SYMTAB_START.match(text):
                 continue
             for sm in SYMBOL_ENTRY.finditer(text):
-                current.symbols.append(Symbol(sm.group(1), sm.group(2), sm.group(3), n))
+                current.symbols.append(PrintedSymbol(sm.group(1), sm.group(2), sm.group(3), n))
             continue
         rec = parse_record(current.number, text, n)
         if rec is not None:
@@ -191,7 +191,7 @@ TABLE2_NUMBER = re.compile(r"^-?\d+(,\d+)?$")
 
 
 @dataclass
-class Parameter:
+class Table2Parameter:
     name: str
     si: str              # as printed, decimal comma
     program: str         # as printed, e.g. '0,625' or '0,5 (shift)'
@@ -204,9 +204,9 @@ class Parameter:
         return float(p.replace(",", ".")) if TABLE2_NUMBER.match(p) else None
 
 
-def table2(seed: Path | str) -> list[Parameter]:
+def table2(seed: Path | str) -> list[Table2Parameter]:
     """The K-parameters of Table 2 (both halves of both pages), in printed order."""
-    out: list[Parameter] = []
+    out: list[Table2Parameter] = []
     in_table = False
     for n, raw in enumerate(split_lines(Path(seed).read_text(encoding="utf-8")), start=1):
         if TABLE2_HEADER.match(raw):
@@ -221,5 +221,5 @@ def table2(seed: Path | str) -> list[Parameter]:
         for i in range(0, len(cells) - 2, 3):
             name, si, prog = cells[i:i + 3]
             if TABLE2_NAME.match(name):
-                out.append(Parameter(name, si, prog, n))
+                out.append(Table2Parameter(name, si, prog, n))
     return out

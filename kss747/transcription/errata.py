@@ -12,12 +12,11 @@ import difflib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from kss747.transcription.appendix_b import SEED, Part, read_appendix_b
 from sigma2 import isa
 from sigma2.asm import assemble_file
+from sigma2.asm.symbols import ebcdic_key
 from sigma2.text import split_lines
-
-from .appendix_b import SEED, Part, parse
-from .symbols import ebcdic_key
 
 # ------------------------------------------------------------------ comparison with the assembly
 PART_SOURCES = {1: "asm/MAINMN1.asm", 2: "asm/MAINMN2.asm", 3: "asm/MOTXREF.asm"}
@@ -47,7 +46,7 @@ class Diff:
 
 
 @dataclass
-class Row:
+class ErrataRow:
     """One row of ``asm/ERRATA.md``."""
 
     part: int
@@ -68,7 +67,7 @@ def _cell(text: str) -> str:
     return text.strip().strip("`").strip()
 
 
-def load_errata(path: Path | str) -> list[Row]:
+def load_errata(path: Path | str) -> list[ErrataRow]:
     """The rows of every table in ERRATA.md whose first cell is a part number."""
     rows = []
     for n, line in enumerate(split_lines(Path(path).read_text(encoding="utf-8")), start=1):
@@ -79,7 +78,7 @@ def load_errata(path: Path | str) -> list[Row]:
             continue
         part, lno, loc, fld, printed, assembled = (_cell(c) for c in cells[:6])
         reason = "|".join(cells[6:]).strip()
-        rows.append(Row(int(part), lno, loc, fld, printed, assembled, reason, n))
+        rows.append(ErrataRow(int(part), lno, loc, fld, printed, assembled, reason, n))
     return rows
 
 
@@ -114,7 +113,7 @@ def _statement_fields(st) -> tuple[str, str, str]:
     return loc, word, flag
 
 
-def compare(part: Part, assembly, rows: list[Row]) -> Comparison:
+def compare_part(part: Part, assembly, rows: list[ErrataRow]) -> Comparison:
     """Hold every printed line-record and symbol-table entry of ``part`` against ``assembly``."""
     cmp = Comparison(part.number)
     by_seq = {}
@@ -204,7 +203,7 @@ class Tally:
                 f"{len(self.unexplained)} unexplained")
 
 
-def explain(comparisons: list[Comparison], rows: list[Row]):
+def explain(comparisons: list[Comparison], rows: list[ErrataRow]):
     """Tally per field; differences need a row with the same part, line, field, printed and
     assembled cells. Returns (tallies by field, unused rows)."""
     index = {r.key: r for r in rows if r.field in CHECKED_FIELDS}
@@ -231,13 +230,13 @@ def check_all(root: Path | str, seed: Path | str | None = None,
     (``root/SEED`` unless ``seed`` is given; ERRATA ``root/ERRATA`` unless ``errata``):
     (tallies, unused rows, problems, comparisons)."""
     root = Path(root)
-    parts = parse(root / SEED if seed is None else seed)
+    parts = read_appendix_b(root / SEED if seed is None else seed)
     rows = load_errata(root / ERRATA if errata is None else errata)
     comparisons, problems = [], []
     for num, src in PART_SOURCES.items():
         asm = assemble_file(str(root / src))
         problems += [f"{src}: {e}" for e in asm.errors]
-        cmp = compare(parts[num], asm, rows)
+        cmp = compare_part(parts[num], asm, rows)
         problems += [f"part {num}: {p}" for p in cmp.problems]
         comparisons.append(cmp)
     tallies, unused = explain(comparisons, rows)
