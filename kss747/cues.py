@@ -20,11 +20,11 @@ ends). The commanded side (``cab``): the specific force is
 ``harness.cab_specific_force`` (the
 program's inertial accelerations MXMDD, MYMDD, MZMDD minus gravity, rotated into cab axes by
 the simulator attitude MYAWSM, MPITCHSM, MROLLSM: ``Flight.cab_specific_force``); the rates are
-the body rates of that attitude, p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' sin(phi)
-cos(theta), r = psi' cos(phi) cos(theta) - theta' sin(phi), with the Euler rates by central
-differences over the frames (one-sided at the ends). The aircraft side (``aircraft``): its
-specific force at the program's pilot station (``History.aircraft`` fx_station..: the
-motion centroid, ``kinematics.CENTROID_X`` ahead of the c.g.) and body rates.
+the body rates of that attitude (``kinematics.body_rates``, the one statement of p, q, r), with
+the Euler rates by central differences over the frames (one-sided at the ends). The aircraft
+side (``aircraft``): its specific force at the program's pilot station (``History.aircraft``
+fx_station..: the motion centroid, ``kinematics.CENTROID_X`` ahead of the c.g.) and body
+rates.
 """
 from __future__ import annotations
 
@@ -36,6 +36,7 @@ import numpy as np
 from kss747.errors import Kss747Error
 from kss747.flight import cab_specific_force
 from kss747.frame import FRAME_S
+from kss747.kinematics import body_rates
 
 SOURCE_COMMANDED = "commanded"
 """``Cues.source`` of the simulator side built from the program's own words."""
@@ -82,16 +83,14 @@ class Cues:
         return len(self.rates)
 
 
-def body_rates(psi: np.ndarray, theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """(F, 3) rad/s body rates p, q, r of a yaw-pitch-roll attitude history sampled every frame
-    (Euler rates by ``np.gradient``: central differences, one-sided at the ends)."""
+def _sampled_body_rates(psi: np.ndarray, theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """(F, 3) rad/s: ``kinematics.body_rates`` of a yaw-pitch-roll attitude history (rad)
+    sampled every frame, the Euler rates by ``np.gradient`` (central differences, one-sided at
+    the ends; zero for a single frame)."""
     if len(psi) < 2:
         return np.zeros((len(psi), 3))
-    dpsi, dtheta, dphi = (np.gradient(np.asarray(a, float), FRAME_S) for a in (psi, theta, phi))
-    p = dphi - dpsi * np.sin(theta)
-    q = dtheta * np.cos(phi) + dpsi * np.sin(phi) * np.cos(theta)
-    r = dpsi * np.cos(phi) * np.cos(theta) - dtheta * np.sin(phi)
-    return np.stack([p, q, r], axis=1)
+    euler = np.stack([phi, theta, psi])
+    return body_rates(euler, np.gradient(euler, FRAME_S, axis=1)).T
 
 
 CAB_WORDS = ("MXMDD", "MYMDD", "MZMDD", "MYAWSM", "MPITCHSM", "MROLLSM")
@@ -105,7 +104,7 @@ def cab(si: Mapping[str, np.ndarray]) -> Cues:
     if missing:
         raise CueError(f"the cab's cues need {', '.join(missing)}")
     angles = [np.asarray(si[w], float) for w in ("MYAWSM", "MPITCHSM", "MROLLSM")]
-    return Cues(cab_specific_force(si), body_rates(*angles), np.stack(angles, axis=1),
+    return Cues(cab_specific_force(si), _sampled_body_rates(*angles), np.stack(angles, axis=1),
                 SOURCE_COMMANDED, central_difference)
 
 

@@ -101,21 +101,35 @@ def wind_to_body(alpha: np.ndarray, beta: np.ndarray) -> np.ndarray:
                      np.stack([sa * cb, -sa * sb, ca], -1)], -2)
 
 
-def body_rates(euler, euler_d, euler_dd) -> tuple[np.ndarray, np.ndarray]:
-    """Euler angles and their derivatives -> body rates (p, q, r) and their derivatives, (3, n)."""
+def body_rates(euler, euler_d) -> np.ndarray:
+    """(3, n) rad/s: the body rates p, q, r of yaw-pitch-roll Euler angles ``euler`` (phi,
+    theta, psi; rad) with the rates ``euler_d`` (rad/s), both (3, n):
+    p = phi' - psi' sin(theta), q = theta' cos(phi) + psi' cos(theta) sin(phi),
+    r = psi' cos(theta) cos(phi) - theta' sin(phi). The one statement of it: the kinematic
+    scenarios' inputs (analytic Euler rates) and the commanded cab's rates (``cues.cab``: Euler
+    rates by differences) both use it."""
     phi, theta, _ = euler
     dphi, dtheta, dpsi = euler_d
-    ddphi, ddtheta, ddpsi = euler_dd
     sf, cf, st, ct = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
     p = dphi - dpsi * st
     q = dtheta * cf + dpsi * ct * sf
     r = -dtheta * sf + dpsi * ct * cf
+    return np.stack([p, q, r])
+
+
+def body_accelerations(euler, euler_d, euler_dd) -> np.ndarray:
+    """(3, n) rad/s^2: p', q', r', the time derivatives of ``body_rates``, given the Euler
+    angles (rad), their rates (rad/s) and their accelerations ``euler_dd`` (rad/s^2)."""
+    phi, theta, _ = euler
+    dphi, dtheta, dpsi = euler_d
+    ddphi, ddtheta, ddpsi = euler_dd
+    sf, cf, st, ct = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
     pd = ddphi - ddpsi * st - dpsi * dtheta * ct
     qd = (ddtheta * cf - dtheta * dphi * sf + ddpsi * ct * sf - dpsi * dtheta * st * sf
           + dpsi * dphi * ct * cf)
     rd = (-ddtheta * sf - dtheta * dphi * cf + ddpsi * ct * cf - dpsi * dtheta * st * cf
           - dpsi * dphi * ct * sf)
-    return np.stack([p, q, r]), np.stack([pd, qd, rd])
+    return np.stack([pd, qd, rd])
 
 
 def derive(motion: Motion, *, freeze=None, return_to_ground=None, bumps=None,
@@ -143,7 +157,8 @@ def derive_frames(motion: Motion, *, freeze=None, return_to_ground=None, bumps=N
     at ``CENTROID_X``.
     ``freeze``, ``return_to_ground``, ``bumps`` (m): per frame, default False / 0.
     """
-    rates, rates_d = body_rates(motion.euler, motion.euler_d, motion.euler_dd)
+    rates = body_rates(motion.euler, motion.euler_d)
+    rates_d = body_accelerations(motion.euler, motion.euler_d, motion.euler_dd)
     rot = rotation_matrices(motion.euler[2], motion.euler[1], motion.euler[0])  # body -> earth
     vb = np.einsum("nji,jn->in", rot, motion.vel)
     ab = np.einsum("nji,jn->in", rot, motion.acc)

@@ -114,7 +114,8 @@ def motion(p: Plan) -> KM.Motion:
     axis = AXES[p.motion]
     if p.motion in ROTATIONS:
         euler[axis], euler_d[axis], euler_dd[axis] = sine(tf, p)
-        rates, rates_d = KM.body_rates(euler, euler_d, euler_dd)
+        rates = KM.body_rates(euler, euler_d)
+        rates_d = KM.body_accelerations(euler, euler_d, euler_dd)
         rot = rotation_matrices(euler[2], euler[1], euler[0])          # body -> earth
         arm = np.array([KM.CENTROID_X, 0.0, 0.0])
         spin = np.cross(rates.T, arm)                                   # omega x r

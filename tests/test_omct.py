@@ -43,7 +43,9 @@ def test_central_difference_kernel_is_the_one_the_cab_rates_have():
     w = omct.FREQUENCIES[-1]
     t = np.arange(2000) * FRAME_S
     theta = 0.01 * np.sin(w * t)
-    rates = cues.body_rates(np.zeros_like(t), theta, np.zeros_like(t))
+    zero = np.zeros_like(t)
+    rates = cues.cab({"MXMDD": zero, "MYMDD": zero, "MZMDD": zero, "MYAWSM": zero,
+                      "MPITCHSM": theta, "MROLLSM": zero}).rates
     got, _ = omct.fit(rates[10:-10, 1], t[10:-10], w)
     true = 0.01 * w * (1 + 0j)                                  # d/dt sin = w cos: phasor w
     assert got / true == pytest.approx(cues.central_difference(np.array([w]))[0], rel=1e-9)

@@ -14,7 +14,7 @@ import public_names  # noqa: E402
 
 ALLOWED = frozenset("""
 OutputSet  Plan Response Result   Tables achieved address as_json
-assemble_lines body_rates cache_directory check check_output clear  describe encode
+assemble_lines cache_directory check check_output clear  describe encode
 execute fails_cleanly fit flight fly format_text gains held image_text limit link main names
 parameters  plot results return_to_ground run signed table text unpack
 """.split())

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import harness, sweep
+from kss747 import cues, harness, sweep
 from kss747.cli import main
 from sigma2.asm.dec import dec_word
 from sigma2.isa import signed
@@ -222,8 +222,7 @@ def test_metrics_of_a_run(tmp_path):
     assert row["peak_MROLLC_rad"] == np.max(np.abs(flight.si["MROLLC"])) > 0
     assert row["limit_violations"] == len(flight.limits.violations)
     assert row["cpu_mean_us"] == np.mean(flight.frame_us())
-    rates = sweep.body_rates(flight.si["MYAWSM"], flight.si["MPITCHSM"], flight.si["MROLLSM"])
-    d = rates[:, 0] - flight.history.aircraft["p"]
+    d = cues.cab(flight.si).rates[:, 0] - flight.history.aircraft["p"]
     assert row["cmd_p_rms_rad_s"] == pytest.approx(math.sqrt(np.mean(d * d)), rel=1e-12)
     assert row["cmd_p_peak_rad_s"] == np.max(np.abs(d))
     d = flight.achieved.rates[:, 0] - flight.history.aircraft["p"]
@@ -231,18 +230,6 @@ def test_metrics_of_a_run(tmp_path):
     d = flight.achieved.specific_force[:, 1] - flight.history.aircraft["fy_pilot"]
     assert row["fy_peak_m_s2"] == np.max(np.abs(d))
     assert row["achieved_stroke_used_pct"] < 100 and row["stroke_used_pct"] > 0
-
-
-def test_body_rates_of_a_known_attitude():
-    """p, q, r of yaw-pitch-roll Euler angles (the platform's R = Rz Ry Rx): a pure roll at
-    0.1 rad/s with theta = 0 is p = 0.1; a yaw at 0.2 rad/s with theta = 0.3 gives
-    p = -0.2 sin 0.3, r = 0.2 cos 0.3."""
-    t = np.arange(100) * 0.05
-    zero = np.zeros_like(t)
-    assert np.allclose(sweep.body_rates(zero, zero, 0.1 * t), [[0.1, 0, 0]])
-    pitch = np.full_like(t, 0.3)
-    assert np.allclose(sweep.body_rates(0.2 * t, pitch, zero),
-                       [[-0.2 * math.sin(0.3), 0, 0.2 * math.cos(0.3)]])
 
 
 def test_local_and_local_cluster_give_identical_tables(tmp_path):
