@@ -110,8 +110,8 @@ def of_words(words: Mapping[str, np.ndarray], image,
     on ``image``: the base starts at rest at the lengths MOTOUT's words command before frame 0
     (the neutral pose)."""
     k = motout.image_constants(image)
-    out = np.stack([V.signed(words[n]) for n in motout.LEGS], axis=1)
-    raw = np.stack([V.signed(words[n]) for n in motout.RAW_LEGS], axis=1)
+    out = np.stack([V.signed_words(words[n]) for n in motout.LEGS], axis=1)
+    raw = np.stack([V.signed_words(words[n]) for n in motout.RAW_LEGS], axis=1)
     legs = k.lengths_m(out)
     return legs, achieved(legs, geometry, k.lengths_m(k.neutral), motout_limits(out, raw, k))
 

@@ -2,8 +2,8 @@
 cache (``sigma2.translate``) are, what they hold, their size and limit, and clearing them.
 
 Both are surveyed as they are (``sigma2.cache_entries``: nothing is made, no use recorded);
-``report`` gives one dict per cache (the ``--json`` form), ``format_text`` the text, and
-``clear`` removes a cache's entries (its leftovers of killed writers too) and nothing else
+``report`` gives one dict per cache (the ``--json`` form), ``format_report`` the text, and
+``clear_cache`` removes a cache's entries (its leftovers of killed writers too) and nothing else
 that lies in its directory.
 """
 from __future__ import annotations
@@ -37,7 +37,7 @@ class Kind:
 
 
 FLIGHTS = Kind("flight cache", "flight_cache", "KSS747_CACHE", flights.LIMIT_VARIABLE,
-               flights.cache_dir, flights.limit, flights.ENTRY, flights.LIMIT)
+               flights.cache_dir, flights.size_limit, flights.ENTRY, flights.LIMIT)
 TRANSLATIONS = Kind("translation cache", "translation_cache", "SIGMA2_TRANSLATE_DIR",
                     translate.LIMIT_VARIABLE, translate.cache_directory, translate.cache_limit,
                     translate.ENTRY, translate.LIMIT)
@@ -76,7 +76,7 @@ def _when(seconds: float) -> str:
 def _entry(kind: Kind, survey: Survey, entry) -> dict:
     item = {"file": entry.name, "bytes": entry.size, "last_use": _when(entry.last_use)}
     if kind is FLIGHTS:
-        item.update(flights.describe(survey.directory, entry.name))
+        item.update(flights.describe_entry(survey.directory, entry.name))
     return item
 
 
@@ -97,7 +97,7 @@ def report(kind: Kind, listed: bool) -> dict:
     return out
 
 
-def clear(kind: Kind) -> dict:
+def clear_cache(kind: Kind) -> dict:
     """Remove every entry (and leftover) of the cache ``kind``: ``directory``, ``removed``
     (files), ``bytes`` removed, and what is left (``other_files``, ``entries``: written
     meanwhile by another process)."""
@@ -138,7 +138,7 @@ def _listing(kind: Kind, items: list[dict]) -> list[str]:
     return lines
 
 
-def format_text(kind: Kind, r: dict) -> str:
+def format_report(kind: Kind, r: dict) -> str:
     """The text of ``report(kind, ...)``."""
     placed = f"${kind.variable}" if r["set_by"] else f"default; ${kind.variable} unset"
     lines = [f"{kind.name}: {r['directory']} ({placed})"]
@@ -165,7 +165,7 @@ def format_text(kind: Kind, r: dict) -> str:
 
 
 def format_cleared(kind: Kind, c: dict) -> str:
-    """The text of ``clear(kind)``."""
+    """The text of ``clear_cache(kind)``."""
     if not c["exists"]:
         return f"{kind.name}: {c['directory']} does not exist: nothing to remove"
     text = (f"{kind.name}: removed {_plural(c['removed'], 'file')} "

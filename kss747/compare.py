@@ -53,7 +53,7 @@ def emulator_words(recorded: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
     words per frame, and the L/S words of the integrators (``reference.ACCUMULATORS``) as
     unsigned ones."""
     lows = [ls for _, ls in ref.ACCUMULATORS]
-    out = {n: ref.signed(recorded[n]) for n in ref.VARIABLES if n in recorded}
+    out = {n: ref.signed_words(recorded[n]) for n in ref.VARIABLES if n in recorded}
     return out | {n: np.asarray(recorded[n]).astype(np.int64) for n in lows}
 
 
@@ -141,9 +141,9 @@ def word_lsb(symbol: str) -> float:
 def written_inputs(words: Mapping[str, np.ndarray]) -> tuple[dict, dict]:
     """The as-written model's inputs from the machine's input words: SI values of the analog
     words (kss747.variables scales) and the discretes as the programs test them."""
-    si = {n: ref.signed(words[n]) * variables.VARIABLES[n].lsb for n in ref.ANALOG_INPUTS}
+    si = {n: ref.signed_words(words[n]) * variables.VARIABLES[n].lsb for n in ref.ANALOG_INPUTS}
     flags = {
-        "on_ground": ref.signed(words["VBOG"]) < 0,
+        "on_ground": ref.signed_words(words["VBOG"]) < 0,
         "freeze": (np.asarray(words["ACTFLG04"]) & 0x0880) != 0,
         "return_to_ground": (np.asarray(words["DISOP075"]) & 0x0008) == 0,
         "ground_speed_zero": np.asarray(words["VVXBP"]) == 0,

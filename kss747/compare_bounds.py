@@ -62,7 +62,7 @@ class Gains:
 
 
 def _rest_inputs() -> dict:
-    return {n: (float(ref.signed(w)) * ref.LSB if n in ref.ANALOG_INPUTS else w)
+    return {n: (float(ref.signed_words(w)) * ref.LSB if n in ref.ANALOG_INPUTS else w)
             for n, w in REST_WORDS.items()}
 
 
@@ -169,8 +169,8 @@ def bounds(run: ref.ModelRun, constants: Mapping[str, float], looky_lsb: float) 
 def looky_error_lsb() -> float:
     """LOOKY's largest error against the exact sine / cosine (LSB), measured by running both
     routines of the image on the machine for all 65,536 arguments (``kss747.looky``)."""
-    args = ref.signed(np.arange(65536)).astype(float) * ref.LSB * np.pi
+    args = ref.signed_words(np.arange(65536)).astype(float) * ref.LSB * np.pi
     worst = 0.0
-    for got, fn in zip(looky.results(harness.build_image()), (np.sin, np.cos)):
-        worst = max(worst, float(np.max(np.abs(ref.signed(got) - fn(args) * 32768))))
+    for got, fn in zip(looky.result_words(harness.build_image()), (np.sin, np.cos)):
+        worst = max(worst, float(np.max(np.abs(ref.signed_words(got) - fn(args) * 32768))))
     return worst

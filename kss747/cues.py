@@ -2,7 +2,7 @@
 
 Every cue measure (``kss747.omct``, ``kss747.perception``, the cue errors ``cue_errors`` of the
 sweep and of ``compare``) reads the two sides through this module. The simulator side of a
-flight (``flight_cab``, the one rule) is the cab's achieved motion (``achieved``: the output
+flight (``flight_cab``, the one rule) is the cab's achieved motion (``achieved_cues``: the output
 program and base model, ``Flight.achieved``: docs/motion-base.md#achieved); the commanded cab motion
 (``cab``) is kept beside it (the ``cmd_`` cue errors, the OMCT's "emulated") and is what the
 reference models have (the as-written and as-programmed models have no base).
@@ -108,7 +108,7 @@ def cab(si: Mapping[str, np.ndarray]) -> Cues:
                 SOURCE_COMMANDED, central_difference)
 
 
-def achieved(flight) -> Cues:
+def achieved_cues(flight) -> Cues:
     """The cab's cues of the motion the base achieves (``Flight.achieved``): its specific force
     (the frame's mean: ``backward_difference``) and body rates (exact at the frame ends), its
     attitude."""
@@ -120,7 +120,7 @@ def achieved(flight) -> Cues:
 def flight_cab(flight) -> Cues:
     """The cab's cues of a ``harness.Flight``: the one place that chooses the simulator side,
     the achieved motion (docs/motion-base.md#achieved; ``cab(flight.si)`` is the commanded one)."""
-    return achieved(flight)
+    return achieved_cues(flight)
 
 
 AIRCRAFT_CUE_KEYS = ("fx_station", "fy_station", "fz_station", "p", "q", "r",

@@ -24,7 +24,7 @@ import numpy as np
 
 from kss747.errors import Kss747Error, SpecError
 from kss747.image import KssImage, build_image, source_files
-from kss747.variables import WORD_STEPS, signed
+from kss747.variables import WORD_STEPS, signed_words
 from sigma2 import isa
 from sigma2.asm import assemble_file
 from sigma2.asm.dec import dec_word
@@ -67,8 +67,8 @@ def program_constants(memory: np.ndarray, symbols: Mapping[str, int]) -> dict[st
     missing = [n for n in CONSTANTS + (HOLD_WORD,) if n not in symbols]
     if missing:
         raise ConstantsError(f"the image has no symbol {', '.join(missing)}")
-    k = {n: float(signed(memory[symbols[n]])) / WORD_STEPS for n in CONSTANTS}
-    k[HOLD_WORD] = float(signed(memory[symbols[HOLD_WORD]]))
+    k = {n: float(signed_words(memory[symbols[n]])) / WORD_STEPS for n in CONSTANTS}
+    k[HOLD_WORD] = float(signed_words(memory[symbols[HOLD_WORD]]))
     return k
 
 

@@ -28,7 +28,7 @@ def program_choices(constants: Mapping[str, float]):
     s = {n: word_lsb(n) * 32768 for n in ("BXDD", "BPITCHM", "BPITCHDD", "UBCD", "BROLLDD",
                                           "VBCD", "BYDD", "BROLLM", "MXDD", "MPITCHM", "MYDD",
                                           "MROLLM")}
-    tilt = washout.parameters()
+    tilt = washout.filter_parameters()
     k = constants
     return washout.Choices(
         g_x=s["BXDD"] / s["BPITCHM"],                                   # P1 483: + BPITCHM

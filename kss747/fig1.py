@@ -27,7 +27,7 @@ SECONDS = 12.0
 """s: Fig. 1's span (the roll from 1 s, aileron neutral at 6 s, the turn after)."""
 
 
-def flight(scale: float, scenario: str = "aileron-step", seconds: float = SECONDS):
+def scaled_flight(scale: float, scenario: str = "aileron-step", seconds: float = SECONDS):
     """``harness.fly`` of ``scenario`` with VRRD delivered at ``scale`` rad/s^2."""
     base = catalog.get(scenario)
     factor = {"VRRD": V.VRRD_SCALE / scale}
@@ -46,7 +46,7 @@ def agreement(f) -> dict[str, float]:
 def plot(path: str | Path, seconds: float = SECONDS) -> dict[float, dict[str, float]]:
     """Draw Fig. 1's three panels for each of ``SCALES`` to ``path``
     (``flight_plots.plot_fig1_scales``); the agreement of each."""
-    flights = {scale: flight(scale, seconds=seconds) for scale in SCALES}
+    flights = {scale: scaled_flight(scale, seconds=seconds) for scale in SCALES}
     out = {scale: agreement(f) for scale, f in flights.items()}
     flight_plots.plot_fig1_scales(path, flights, out)
     return out

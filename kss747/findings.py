@@ -13,8 +13,8 @@
   more, -1, and washes through zero onto the positive stop). After an hour of aileron-step the
   emulator's pitch and roll angles, and so MPITCHC and MROLLC, sit on that stop; the float
   model washes them to 0.
-- ``return_to_ground``: the button (Part 2 lines 142-156) clears the Euler rates and angles
-  (MPITCHMD.., MPITCHSD.., MPITCHSM/L..) and holds them at zero while pressed, but not the
+- ``return_to_ground_attitudes``: the button (Part 2 lines 142-156) clears the Euler rates and
+  angles (MPITCHMD.., MPITCHSD.., MPITCHSM/L..) and holds them at zero while pressed, but not the
   body-axis filters (MPITCHM, MROLLM: the high-passed angles; BPITCHM, BROLLM: the tilts). After
   the release those filters wash their stored angles out through the body rates SPITCHDM,
   SROLLDM, which the Euler loop integrates again: the cab takes up the opposite attitude with
@@ -107,7 +107,7 @@ def dead_zone(seconds: float = 3600.0) -> dict[str, float]:
 RTG_STATES = ("MPITCHSM", "MROLLSM", "MPITCHM", "MROLLM", "BPITCHM", "BROLLM")
 
 
-def return_to_ground(seconds: float = 120.0, at: float = 60.0) -> dict[str, float]:
+def return_to_ground_attitudes(seconds: float = 120.0, at: float = 60.0) -> dict[str, float]:
     """return-to-ground: at the button's release the Euler angles and the body filters' angles
     (deg); the cab's pitch and roll command at ``at`` s and at the end per model (deg)."""
     name = "return-to-ground"

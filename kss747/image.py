@@ -154,7 +154,7 @@ def __getattr__(name: str) -> int:
 
 
 def symbol_addresses(symbols, image: KssImage | None = None) -> np.ndarray:
-    """int64[n]: the linked address of each of ``symbols`` (``variables.address``) in ``image``
-    (default ``build_image()``)."""
+    """int64[n]: the linked address of each of ``symbols`` (``variables.symbol_address``) in
+    ``image`` (default ``build_image()``)."""
     image = image or build_image()
-    return np.array([V.address(s, image.symbols) for s in symbols], dtype=np.int64)
+    return np.array([V.symbol_address(s, image.symbols) for s in symbols], dtype=np.int64)

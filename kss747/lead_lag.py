@@ -78,7 +78,7 @@ def cab_response(omega, kind: str, act: base.Actuator | None = None) -> np.ndarr
     return h if kind == "rate" else h / backward_difference(w) ** 2
 
 
-def gains(act: base.Actuator | None = None, points: int = 20_000) -> tuple[float, float]:
+def sup_gains(act: base.Actuator | None = None, points: int = 20_000) -> tuple[float, float]:
     """(sup|F| s^2, sup|G|) over the unit circle (the module docstring): G of the base ``act``
     (default ``base.actuator()``), L of the program's lead constants (``base.lead_constants``)."""
     num, den = hold_and_lag(act)
@@ -124,7 +124,7 @@ def linear_frames(limits, held=None) -> np.ndarray:
     return counts - before == 0
 
 
-def fit(x: np.ndarray, y: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
+def fit_gain_delay(x: np.ndarray, y: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
     """(gain, delay s): y ~ gain * x(t - delay) on ``mask``, the delay from ``DELAYS`` (x
     linearly interpolated between the frames), the gain by least squares about the means."""
     t = np.arange(len(x)) * FRAME_S
@@ -137,7 +137,7 @@ def fit(x: np.ndarray, y: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
     return best[1], best[2]
 
 
-def check(flight, looky_lsb: float) -> dict[str, Axis]:
+def check_against_theory(flight, looky_lsb: float) -> dict[str, Axis]:
     """{axis: ``Axis``} for the pose axes of ``flight`` (a ``harness.Flight``) over its linear
     frames, against the theory of the base derived from the lead constants (``base.actuator``);
     ``looky_lsb``: LOOKY's error for MOTOUT's bound (``compare.looky_error_lsb``)."""
@@ -145,7 +145,7 @@ def check(flight, looky_lsb: float) -> dict[str, Axis]:
     checks.real(looky_lsb, "looky_lsb")
     act = base.actuator(flight.geometry)
     lead_a, lead_b = base.lead_constants()
-    c_f, c_g = gains(act)
+    c_f, c_g = sup_gains(act)
     a = flight.achieved
     mask = linear_frames(a.limits, flight.discretes.get("freeze"))
     xm = np.stack([flight.si[h] + flight.si[low] for h, low in UNCOMPENSATED], axis=1)
@@ -166,8 +166,8 @@ def check(flight, looky_lsb: float) -> dict[str, Axis]:
     tolerance = c_f * rms(d2) + c_g * rms(delta) + rms(carried)
     out = {}
     for i, axis in enumerate(pf.AXES):
-        gain, delay = fit(xm[:, i], a.poses[:, i], mask)
-        lag_gain, lag_delay = fit(xm[:, i], lagged[:, i], mask)
+        gain, delay = fit_gain_delay(xm[:, i], a.poses[:, i], mask)
+        lag_gain, lag_delay = fit_gain_delay(xm[:, i], lagged[:, i], mask)
         out[axis] = Axis(float(np.std(xm[mask, i])), float(rms(a.poses - ref)[i]),
                          float(tolerance[i]), float(rms(lagged - ref)[i]),
                          float(rms(xc - ref)[i]), gain, delay, lag_gain, lag_delay)

@@ -5,7 +5,7 @@ for all 65,536 arguments.
 ``LOOKYSIN`` or ``LOOKYCOS`` as MAINMN2 does (``RCPYI P,L`` / ``B *cell``) for every argument
 word 0000..FFFF in turn, with T = the argument, B = its complement and OV = 0 before each call,
 and stores A, OV, T and B after it; the machine is profiled (``Machine.enable_profile``) so that
-the instructions each call runs can be read per address. ``results(image)``: the A words of
+the instructions each call runs can be read per address. ``result_words(image)``: the A words of
 both routines. Argument and result are B0 fractions: angle / pi (8000 = -pi), sin or cos with
 +1 as 7FFF (docs/kss-system.md#looky).
 """
@@ -123,7 +123,7 @@ def sweep(function: str, image) -> Sweep:
                  int(m.profile[labels["CALL"], Counter.INSTRUCTIONS]), m.profile, labels)
 
 
-def results(image) -> tuple[np.ndarray, np.ndarray]:
+def result_words(image) -> tuple[np.ndarray, np.ndarray]:
     """(sin words, cos words), uint16[65536] each: LOOKYSIN's and LOOKYCOS's result for every
     argument word (index = argument)."""
     return sweep("sin", image).result, sweep("cos", image).result

@@ -230,7 +230,7 @@ BUDGET = 5_000
 def image_constants(image) -> Constants:
     """The constants an image's MOTOUT holds, read from its memory: the words its geometry
     gave (``constants``) as they were linked (LEGZERO, the limits, the neutral words)."""
-    mem, sym = V.signed(image.memory), image.symbols
+    mem, sym = V.signed_words(image.memory), image.symbols
     word = {name: int(mem[sym[name]]) for name in
             ("LEGZERO", "SLOH", "SHIH", "KLO", "SLO", "KHI", "SHI", "DMAX")}
     scales = {name: int(image.memory[sym[name]]) for name in ("KXY", "KZ", "K1PI")}
@@ -266,7 +266,7 @@ def run_block(block, image, *, fast: bool = True) -> tuple[np.ndarray, np.ndarra
     record = [sym[n] for n in LEGS + RAW_LEGS]
     run = run_frames(machine, sym["MOTOUT"], HALT_AT, np.arange(6) + sym["MOTION"] - 6, words,
                      record, budget_per_frame=BUDGET, fast=fast)
-    recorded = V.signed(run.recorded)
+    recorded = V.signed_words(run.recorded)
     return recorded[:, :6], recorded[:, 6:]
 
 

@@ -71,7 +71,7 @@ def matrix_bounds(angles: np.ndarray, looky_lsb: float) -> np.ndarray:
 def block_poses(block) -> np.ndarray:
     """(F, 6) SI poses of motion output block words uint16[F, 6]."""
     lsb = np.array([V.variable(s).lsb for s in V.MOTION_BLOCK])
-    return V.signed(block) * lsb
+    return V.signed_words(block) * lsb
 
 
 def transform_bound(block, k: motout.Constants, looky_lsb: float,
@@ -79,7 +79,7 @@ def transform_bound(block, k: motout.Constants, looky_lsb: float,
     """(F, 6) word steps: the bound of |MLEGR - reference| for each frame of ``block``
     (uint16[F, 6]) and leg (see the module docstring)."""
     g = geometry or pf.default_geometry()
-    w = V.signed(block).astype(np.float64)
+    w = V.signed_words(block).astype(np.float64)
     poses = block_poses(block)
     xy = abs(k.k_xy / 2 - V.S_X * 2**10)
     translation = np.stack([np.abs(w[:, 0]) * xy + 0.5, np.abs(w[:, 1]) * xy + 0.5,

@@ -1,7 +1,7 @@
 """What a notebook shows of the application's results: a short text repr (at most
 ``MAX_LINES`` lines of at most ``WIDTH`` characters) and an HTML table of the same facts, for
 ``harness.Flight``, ``scenarios.History``, ``compare.ScenarioComparison``,
-``timing_report.TimingReport`` and ``omct.Result`` (the ``summarised`` class decorator with
+``timing_report.TimingReport`` and ``omct.OmctResult`` (the ``summarised`` class decorator with
 each one's ``*_summary``); and a flight as a pandas DataFrame (``dataframe``; pandas is the
 optional extra ``pandas``).
 
@@ -127,7 +127,7 @@ def timing_summary(r) -> Summary:
 
 
 def omct_summary(r) -> Summary:
-    """An ``omct.Result``: per test the emulated gain and phase range."""
+    """An ``omct.OmctResult``: per test the emulated gain and phase range."""
     rows = []
     for n, models in r.responses.items():
         h = models.get("emulated") or next(iter(models.values()))

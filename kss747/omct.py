@@ -128,7 +128,7 @@ def _cue(c, kind: str, i: int) -> tuple[np.ndarray, object]:
     return c.specific_force[:, i], c.force_kernel
 
 
-def phasor(c, kind: str, i: int, p: omct_runs.Plan) -> tuple[complex, float]:
+def phasor(c, kind: str, i: int, p: omct_runs.OmctRun) -> tuple[complex, float]:
     """The fitted phasor of one cue of one run over its window (its kernel divided out)."""
     y, kernel = _cue(c, kind, i)
     t = np.arange(len(y)) * FRAME_S
@@ -138,7 +138,7 @@ def phasor(c, kind: str, i: int, p: omct_runs.Plan) -> tuple[complex, float]:
 
 
 @dataclass(frozen=True)
-class Response:
+class FrequencyResponse:
     """One test of one model over the frequencies: complex H, gain, phase (deg), fit residual."""
 
     h: np.ndarray
@@ -155,13 +155,13 @@ class Response:
 
 @notebook.summarised(notebook.omct_summary)
 @dataclass(frozen=True)
-class Result:
+class OmctResult:
     """The OMCT: per test number, per model, the response; the plans and the amplitude scale."""
 
     frequencies: tuple[float, ...]
-    responses: Mapping[int, Mapping[str, Response]]
+    responses: Mapping[int, Mapping[str, FrequencyResponse]]
     scale: float
-    plans: Mapping[tuple[str, float], omct_runs.Plan]
+    plans: Mapping[tuple[str, float], omct_runs.OmctRun]
 
 
 def check_tests(tests) -> list[int]:
@@ -176,7 +176,7 @@ def check_tests(tests) -> list[int]:
 
 
 def run(tests=tuple(TESTS), scale: float = 1.0, frequencies=FREQUENCIES,
-        models=MODELS) -> Result:
+        models=MODELS) -> OmctResult:
     """Fly the motions the ``tests`` need at every frequency on the ``models`` (default all
     four) and measure each test's response. ``scale`` multiplies every amplitude (> 0, at most
     2: the 5 deg and 1 m/s^2 amplitudes stay inside the program's ranges up to there)."""
@@ -205,9 +205,9 @@ def run(tests=tuple(TESTS), scale: float = 1.0, frequencies=FREQUENCIES,
                 y, r = phasor(runs.models[model][i], *test.output, p)
                 h.append(y / x)
                 res.append(r)
-            per_model[model] = Response(np.array(h), np.array(res))
+            per_model[model] = FrequencyResponse(np.array(h), np.array(res))
         responses[n] = per_model
-    return Result(tuple(frequencies), responses, float(scale), plans)
+    return OmctResult(tuple(frequencies), responses, float(scale), plans)
 
 
 def phase_deg(h: complex) -> float:

@@ -82,7 +82,7 @@ def _systems(domain: str) -> tuple[_Blocks, dict, dict]:
     """The domain's blocks, every second-order filter of Table 2 as (acc, vel, pos) / u and the
     rotational washouts, as transfer functions (built once per process)."""
     blocks = _Blocks(domain)
-    p = washout.parameters()
+    p = washout.filter_parameters()
     filters = {name: blocks.second_order(v["tau"], v["zeta"]) for name, v in p.items()
                if "zeta" in v}
     washouts = {k: blocks.washout(p[k]["tau"]) for k in ("theta_rot", "phi_rot", "psi_rot")}
@@ -108,7 +108,7 @@ def cab_responses(motion: str, omega, domain: str = "discrete") -> dict[str, np.
     d = b.at(b.last, w)
     jw = 1j * w
     zero = np.zeros_like(jw)
-    tlp, plp = (washout.parameters()[k]["tau"] ** 2 for k in ("theta_lp", "phi_lp"))
+    tlp, plp = (washout.filter_parameters()[k]["tau"] ** 2 for k in ("theta_lp", "phi_lp"))
     theta_m = phi_m = psi_m = x_dd = y_dd = z_dd = zero
     air = {k: zero for k in ("fx", "fy", "fz", "p", "q", "r")}
     if motion == "pitch":                                 # theta = 1: q = j w, q' = -w^2

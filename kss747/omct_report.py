@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from kss747 import omct, omct_analytic, plots
-from kss747.omct import TESTS, Result
+from kss747.omct import TESTS, OmctResult
 
 QUANT_FLAG = (0.01, 1.0)
 """Relative gain change and phase change (deg), emulated vs as-programmed, that is reported."""
@@ -45,7 +45,7 @@ def amplitude_text(test: omct.Test, scale: float) -> str:
             f"{scale * limit:g} rad/s^2 (A = min(a, limit / omega^2))")
 
 
-def _quantisation(result: Result, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _quantisation(result: OmctResult, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(relative gain change, phase change deg) of the emulated response over the
     as-programmed one at each frequency."""
     r = result.responses[n]
@@ -53,7 +53,7 @@ def _quantisation(result: Result, n: int) -> tuple[np.ndarray, np.ndarray]:
     return np.abs(ratio) - 1, np.degrees(np.angle(ratio))
 
 
-def _flags(result: Result, n: int) -> np.ndarray:
+def _flags(result: OmctResult, n: int) -> np.ndarray:
     dg, dp = _quantisation(result, n)
     return (np.abs(dg) > QUANT_FLAG[0]) | (np.abs(dp) > QUANT_FLAG[1])
 
@@ -62,7 +62,7 @@ def prediction(test: omct.Test, omega, domain: str = "discrete") -> np.ndarray:
     return omct_analytic.response(test, np.asarray(omega, float), domain)
 
 
-def fidelity(result: Result) -> dict:
+def fidelity(result: OmctResult) -> dict:
     """Gain and phase distortion (deg) at 1 rad/s of each direct channel (tests 1-6) and model."""
     w = np.array(result.frequencies)
     k = int(np.argmin(np.abs(w - 1.0)))
@@ -77,7 +77,7 @@ def fidelity(result: Result) -> dict:
                        "could not be sourced"}
 
 
-def as_json(result: Result) -> dict:
+def as_json(result: OmctResult) -> dict:
     """``{"tests": {"<n>": {"name", "input", "output", "frequencies_rad_s", "emulated":
     {"gain", "phase_deg"}, "achieved": {...}, "as_programmed": {...}, "as_written": {...},
     ...}}, ...}``."""
@@ -108,7 +108,7 @@ def _cell(r, k: int) -> str:
     return f"{r.gain[k]:9.4g} {r.phase_deg[k]:7.1f}"
 
 
-def table(result: Result, n: int) -> str:
+def table(result: OmctResult, n: int) -> str:
     """One test as text: per frequency the gain and phase of each model and of the analytic
     as-written prediction, and the quantisation change (emulated / as-programmed)."""
     t = TESTS[n]
@@ -141,7 +141,7 @@ def table(result: Result, n: int) -> str:
     return "\n".join(lines)
 
 
-def text(result: Result) -> str:
+def text(result: OmctResult) -> str:
     """Every test's table, then the fidelity numbers at 1 rad/s."""
     parts = [table(result, n) for n in result.responses]
     fid = fidelity(result)
@@ -162,7 +162,7 @@ def plot_paths(directory: str, tests) -> dict[int, str]:
     return {n: str(Path(directory) / f"omct-test-{n}.png") for n in tests}
 
 
-def plot(result: Result, paths: dict[int, str], write=None) -> None:
+def plot(result: OmctResult, paths: dict[int, str], write=None) -> None:
     """A Bode plot per test (``kss747.plots.plot_bode``): the four models, the analytic
     as-written response at 20 Hz and the report's continuous transfer functions; each file
     by ``write(path, data)`` if given (a command's ``OutputSet.write``)."""

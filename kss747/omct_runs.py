@@ -49,7 +49,7 @@ ROTATIONS = ("pitch", "roll", "yaw")
 
 
 @dataclass(frozen=True)
-class Plan:
+class OmctRun:
     """One run: motion, frequency (rad/s), amplitude (rad of attitude or m/s^2 of
     acceleration), fade-in (s), length (frames) and the fit window (first and end frame; one
     frame more is flown, so that a central difference at the window's end is not one-sided)."""
@@ -71,7 +71,7 @@ class Plan:
         return f"omct-{self.motion}-{self.omega:.3f}"
 
 
-def plan(motion: str, omega: float, amplitude: float) -> Plan:
+def plan(motion: str, omega: float, amplitude: float) -> OmctRun:
     """The timing of one run: fade-in over max(10 s, one period), ``SETTLE_S``, then the fit
     window of N whole periods, N = max(1, ceil(FIT_MIN_S / period))."""
     period = 2 * math.pi / omega
@@ -79,7 +79,7 @@ def plan(motion: str, omega: float, amplitude: float) -> Plan:
     periods = max(1, math.ceil(FIT_MIN_S / period))
     window = int(round(periods * period / FRAME_S))
     start = int(math.ceil((fade + SETTLE_S) / FRAME_S))
-    return Plan(motion, float(omega), float(amplitude), fade, start + window + 1, start,
+    return OmctRun(motion, float(omega), float(amplitude), fade, start + window + 1, start,
                 start + window)
 
 
@@ -92,7 +92,7 @@ def _envelope(t: np.ndarray, fade: float) -> tuple[np.ndarray, np.ndarray, np.nd
             np.where(rising, 0.5 * k * k * np.cos(x), 0.0))
 
 
-def sine(t: np.ndarray, p: Plan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def sine(t: np.ndarray, p: OmctRun) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(s, s', s''): s = A w(t) sin(omega t) on ``t`` (s)."""
     w, wd, wdd = _envelope(t, p.fade_s)
     om = p.omega
@@ -102,7 +102,7 @@ def sine(t: np.ndarray, p: Plan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             a * (wdd * sn + 2 * wd * om * cs - w * om * om * sn))
 
 
-def motion(p: Plan) -> KM.Motion:
+def motion(p: OmctRun) -> KM.Motion:
     """The test's rigid-body motion of the c.g. at the frames (``kinematics.Motion``)."""
     t = KM.fine_times(p.seconds)
     tf = KM.at_frames(t)
@@ -129,7 +129,7 @@ def motion(p: Plan) -> KM.Motion:
     return KM.Motion(tf, euler, euler_d, euler_dd, vel, acc, np.zeros(n, bool))
 
 
-def scenario(p: Plan) -> S.Scenario:
+def scenario(p: OmctRun) -> S.Scenario:
     """The run as a kinematic scenario of ``p.seconds``."""
     history = KM.derive_frames(motion(p), meta={"scenario": p.name, "omega": p.omega,
                                                 "amplitude": p.amplitude})
@@ -138,7 +138,7 @@ def scenario(p: Plan) -> S.Scenario:
 
 
 # ------------------------------------------------------------------------------- the models
-def emulated(sc: S.Scenario, p: Plan, image=None) -> tuple[cues.Cues, cues.Cues, cues.Cues,
+def emulated(sc: S.Scenario, p: OmctRun, image=None) -> tuple[cues.Cues, cues.Cues, cues.Cues,
                                                           np.ndarray]:
     """(aircraft cues, commanded cab cues, achieved cab cues, input words uint16[F, n]) of the
     emulator's flight on ``image`` (default ``harness.build_image()``): the commanded cab
@@ -149,7 +149,7 @@ def emulated(sc: S.Scenario, p: Plan, image=None) -> tuple[cues.Cues, cues.Cues,
             flight.input_words[1])
 
 
-def written(sc: S.Scenario, p: Plan) -> cues.Cues:
+def written(sc: S.Scenario, p: OmctRun) -> cues.Cues:
     """The cab cues of the as-written model on the motion's exact SI inputs."""
     history = sc.history(p.seconds)
     return cues.cab(washout.run(history.si, history.discretes))
@@ -167,7 +167,7 @@ def programmed(word_sets: list[np.ndarray], image=None) -> list[cues.Cues]:
     padded = np.stack([np.concatenate([w, np.repeat(w[-1:], n - len(w), axis=0)])
                        for w in word_sets], axis=2)                    # (n, inputs, lanes)
     by_symbol = {s: padded[:, i, :] for i, s in enumerate(V.INPUTS)}
-    cols = {s: ref.signed(by_symbol[s]).astype(float) * ref.LSB for s in ref.ANALOG_INPUTS}
+    cols = {s: ref.signed_words(by_symbol[s]).astype(float) * ref.LSB for s in ref.ANALOG_INPUTS}
     discrete = {}
     for s in ref.DISCRETE_INPUTS:
         w = by_symbol[s].astype(np.int64)
@@ -191,13 +191,13 @@ def programmed(word_sets: list[np.ndarray], image=None) -> list[cues.Cues]:
 class Runs:
     """Every run's plan and cues: aircraft, and the cab of each model."""
 
-    plans: tuple[Plan, ...]
+    plans: tuple[OmctRun, ...]
     aircraft: tuple[cues.Cues, ...]
     models: Mapping[str, tuple[cues.Cues, ...]]     # "emulated", "achieved", "as_programmed",
     #                                                 "as_written"
 
 
-def fly_all(plans: list[Plan], models=("emulated", "achieved", "as_programmed",
+def fly_all(plans: list[OmctRun], models=("emulated", "achieved", "as_programmed",
                                        "as_written")) -> Runs:
     """The ``models`` on every plan (the aircraft's cues come from the motion itself)."""
     scs = [scenario(p) for p in plans]

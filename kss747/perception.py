@@ -40,18 +40,18 @@ perceived change from rest."""
 
 
 @functools.lru_cache(maxsize=1)
-def parameters() -> dict:
+def vestibular_parameters() -> dict:
     """``kss747/data/vestibular.json``: the sets and the thresholds."""
     return json.loads(resources.files("kss747").joinpath("data/vestibular.json").read_text())
 
 
 def sets() -> tuple[str, ...]:
-    return tuple(parameters()["sets"])
+    return tuple(vestibular_parameters()["sets"])
 
 
 def thresholds() -> np.ndarray:
     """(6,) thresholds of ``AXES`` in SI (rad/s, m/s^2)."""
-    t = parameters()["thresholds"]
+    t = vestibular_parameters()["thresholds"]
     return np.array([math.radians(x) for x in t["rate_deg_s"]] + t["specific_force_m_s2"])
 
 
@@ -65,7 +65,7 @@ def _poly(*factors) -> np.ndarray:
 def transfer_functions(name: str) -> tuple[tuple, tuple]:
     """((num, den) canal, (num, den) otolith) in s of the set ``name``."""
     try:
-        s = parameters()["sets"][name]
+        s = vestibular_parameters()["sets"][name]
     except KeyError:
         raise cues.CueError(f"no vestibular set {name!r} (sets: {', '.join(sets())})") from None
     c, o = s["canal"], s["otolith"]

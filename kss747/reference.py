@@ -26,7 +26,7 @@ from kss747 import variables
 from kss747.dec_constants import HOLD_WORD
 from kss747.errors import Kss747Error
 from kss747.frame import FRAME_S
-from kss747.variables import INPUTS, WORD_STEPS, signed, variable
+from kss747.variables import INPUTS, WORD_STEPS, signed_words, variable
 
 LSB = 1.0 / WORD_STEPS
 """One LSB of a B0 fraction word."""
@@ -213,7 +213,7 @@ def _mainmn1(q, s, u, v, k):
     for src, dst, kk in (("MFXWB", "UWD", "KXU1"), ("MFYWB", "VWD", "KYV1"),
                          ("MFZWB", "WWD", "KZW1")):            # P1 41-47: LOOP1, SALD 3
         q.mul(dst, src, kk, 3)
-    if signed(int(u["VBOG"])) < 0:                           # P1 51-60: on ground
+    if signed_words(int(u["VBOG"])) < 0:                           # P1 51-60: on ground
         for src, dst in (("UWD", "UBD"), ("VWD", "VBDM"), ("WWD", "WBD")):
             q.set(dst, 0.0 * v[src] if int(u["VVXBP"]) == 0 else v[src])
     else:                                                    # P1 67-136: wind to body
@@ -289,7 +289,7 @@ def _timer(s, u, k):
     if s["TIMER"] != 0:
         s["TIMER"] += 1                                      # IM TIMER
         return
-    vbog = int(signed(int(u["VBOG"])))
+    vbog = int(signed_words(int(u["VBOG"])))
     if vbog == s["LTCNDT"]:                                  # CP LTCNDT: C = equal
         s["STOPFLAG"] = 0
     else:
@@ -411,7 +411,7 @@ def input_fractions(words: Mapping[str, np.ndarray]) -> tuple[dict, int]:
     lengths = {len(np.asarray(words[n])) for n in INPUT_WORDS}
     if len(lengths) != 1:
         raise ReferenceError(f"input words of different lengths {sorted(lengths)}")
-    cols = {n: signed(words[n]).astype(float) * LSB for n in ANALOG_INPUTS}
+    cols = {n: signed_words(words[n]).astype(float) * LSB for n in ANALOG_INPUTS}
     cols.update({n: np.asarray(words[n], dtype=np.int64) & 0xFFFF for n in DISCRETE_INPUTS})
     return cols, lengths.pop()
 

@@ -1,5 +1,5 @@
 """A scenario's parameters (``Scenario.parameters``): each one's name, default, meaning and
-values, checked the same way from Python (``check``) and from the command line (``--param
+values, checked the same way from Python (``checked_values``) and from the command line (``--param
 NAME=VALUE``: ``from_text``, by the number rule of ``sigma2.text``), and a scenario configured
 with them (``configure``; ``Scenario.configure`` makes it, ``Scenario.values`` holds them).
 
@@ -62,7 +62,7 @@ class Parameter:
         return int(digits)
 
 
-def check(scenario: str, parameters: tuple[Parameter, ...], **values) -> tuple:
+def checked_values(scenario: str, parameters: tuple[Parameter, ...], **values) -> tuple:
     """The ``values`` of ``scenario``'s ``parameters`` (keywords, each declared), checked
     (``Parameter.check``), in the parameters' order."""
     return tuple(p.check(values[p.name], scenario) for p in parameters)

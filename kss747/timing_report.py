@@ -71,7 +71,7 @@ class PrintedTable:
 
 
 @dataclass(frozen=True)
-class Tables:
+class ReportTables:
     """The report's Tables 3 (system '4089', motion program) and 4 ('408F', whole system)."""
 
     table3: PrintedTable
@@ -82,7 +82,7 @@ class Tables:
     source: str
 
 
-def load_tables() -> Tables:
+def load_tables() -> ReportTables:
     """Read ``kss747/data/timing_tables.json`` (the report's Tables 3 and 4 as printed)."""
     data = json.loads(resources.files("kss747").joinpath("data", TABLES_FILE).read_text())
 
@@ -90,7 +90,7 @@ def load_tables() -> Tables:
         return PrintedTable(d["system"], d["caption"], tuple(d["header"]), d["source_line"],
                             d["averaged_after_s"], *(np.array(d[k], dtype=float)
                                                      for k in ("max_ms", "min_ms", "avg_ms")))
-    return Tables(table(data["table3"]), table(data["table4"]), data["frame_ms"],
+    return ReportTables(table(data["table3"]), table(data["table4"]), data["frame_ms"],
                   data["stated_average_ms"], data["resolution_ms"], data["_source"])
 
 
@@ -239,7 +239,7 @@ class TimingReport:
     bands: BandStats                         # whole frame, modelled
     quantised: BandStats                     # the same at the 1975 resolution
     quantisation: str
-    tables: Tables
+    tables: ReportTables
     classes: list[ClassRow]
     mnemonics: list[ClassRow]
     sensitivity: dict

@@ -15,7 +15,7 @@ Roles: ``input`` (written by the harness before every frame), ``output`` (the si
 compensated commands to the motion output program, and the heave word MZ of that block, which
 includes the runway bumps), ``state`` (everything else the programs keep or compute; the
 reference models reproduce them). Addresses are never typed here: they come from the linked
-image's symbol table (``address``).
+image's symbol table (``symbol_address``).
 
 Where the program's arithmetic gives a word another scale than Appendix A states, the entry
 records what the program does and says so in ``note`` (docs/kss-system.md#half-scale-roll).
@@ -308,7 +308,7 @@ def variable(symbol: str) -> Variable:
         raise UnknownVariableError(f"no variable {symbol!r} in kss747.variables") from None
 
 
-def address(symbol: str, symbols: Mapping[str, int]) -> int:
+def symbol_address(symbol: str, symbols: Mapping[str, int]) -> int:
     """The address of ``symbol`` in a linked image's symbol table (``build_image().symbols``)."""
     checks.text(symbol, "symbol")
     checks.mapping(symbols, "symbols", "of symbol -> address")
@@ -319,7 +319,7 @@ def address(symbol: str, symbols: Mapping[str, int]) -> int:
     return checks.integer(value, f"symbols[{symbol!r}]", 0, isa.WORD_MASK)
 
 
-def signed(words) -> np.ndarray:
+def signed_words(words) -> np.ndarray:
     """uint16 words -> int64 two's-complement values."""
     return np.asarray(words, dtype=np.uint16).astype(np.int16).astype(np.int64)
 
@@ -421,13 +421,13 @@ def program_limits(memory, symbols: Mapping[str, int]) -> dict[str, tuple[float,
     Returns {input symbol: (low, high, why)} in SI."""
     mem = np.asarray(memory, dtype=np.uint16)
     label, offset = RESCALE_SHIFT_AT
-    shift = isa.decode(int(mem[address(label, symbols) + offset]))
+    shift = isa.decode(int(mem[symbol_address(label, symbols) + offset]))
     if shift.mnemonic != "SALD":
         raise Kss747Error(f"{label}+{offset} holds {shift.mnemonic}, not the SALD of LOOP1")
     n = shift.d & isa.SHIFT_COUNT_MASK
     out = {}
     for symbol, constant in RESCALE:
-        k = int(signed(mem[address(constant, symbols)]))
+        k = int(signed_words(mem[symbol_address(constant, symbols)]))
         if k <= 0:
             raise Kss747Error(f"{constant} = {k}: the rescale constants are positive")
         m = k << n                                     # -2^31 <= word * m <= 2^31 - 1

@@ -62,7 +62,7 @@ REPORT = Choices()
 """The report's equations as written."""
 
 
-def parameters() -> dict:
+def filter_parameters() -> dict:
     """The filters' time constants, damping ratios, lead terms and R_x (kss747/data/table2.json)."""
     text = resources.files("kss747").joinpath("data/table2.json").read_text()
     return json.loads(text)["filters"]
@@ -147,7 +147,7 @@ def run(si: Mapping[str, np.ndarray], discretes: Mapping[str, np.ndarray],
     cos/sin, rad/s, rad/s^2, BUMPS in m) and the discrete inputs (``on_ground``, ``freeze``,
     ``return_to_ground``, and ``ground_speed_zero``, which only ``choices`` may use).
     Returns SI histories keyed by the program's symbols of the same quantities."""
-    p = parameters() if params is None else params
+    p = filter_parameters() if params is None else params
     live = ~np.asarray(discretes["freeze"], dtype=bool)
     x = {k: np.asarray(v, dtype=float)[live] for k, v in si.items()}
     flags = {k: np.asarray(discretes[k], dtype=bool)[live]

@@ -13,7 +13,7 @@ import click
 
 from sigma2 import isa, notices
 from sigma2.asm import assemble_file, load_xrefs
-from sigma2.asm.linker import image_text, link, map_text, memory_map
+from sigma2.asm.linker import link, linked_image_text, map_text, memory_map
 from sigma2.asm.listing import listing_text, words_text
 from sigma2.asm.objfile import object_text, read_object
 from sigma2.disasm import disassemble
@@ -27,7 +27,7 @@ PROGRAM = (("the sigma2 package", str(Path(__file__).resolve().parent)),)
 """The program's own files: no output may be one of them (``sigma2.outputs``)."""
 
 
-def fails_cleanly(command):
+def _fails_cleanly(command):
     """Turn a library error into its one located message on stderr and exit status 1 (a
     ``UsageError``: a usage error, exit status 2)."""
     @functools.wraps(command)
@@ -66,7 +66,7 @@ def target_note(word: int, address: int) -> str:
 
 @main.command("dasm")
 @click.argument("image", type=click.Path(dir_okay=False))
-@fails_cleanly
+@_fails_cleanly
 def dasm_command(image: str) -> None:
     """Disassemble an image file (``LLLL WWWW`` lines)."""
     for address, word in read_image(image).cells:
@@ -104,7 +104,7 @@ INTERRUPTED = 130
 @click.option("--trace", is_flag=True, help="Print every step (reference interpreter; "
               f"--max at most {TRACE_MAX:,}).")
 @click.option("--reference", is_flag=True, help="Use the reference interpreter, not the fast one.")
-@fails_cleanly
+@_fails_cleanly
 def run_command(image, start, until, max_instructions, trace, reference) -> None:
     """Load IMAGE and run it; print why it stopped, the registers, indicators and timing.
     Ctrl-C stops the run at an instruction boundary, prints the state and exits with 130."""
@@ -164,7 +164,7 @@ def report_warnings(warnings) -> None:
               help="Write 'SECTION LLLL WWWW' lines to PATH or - (stdout).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False),
               help="Write the object file (written only when there are no errors).")
-@fails_cleanly
+@_fails_cleanly
 def asm_command(files, xrefs, listing, words, output) -> None:
     """Assemble FILE... (one module each) against the X-REF files.
 
@@ -228,7 +228,7 @@ def parse_placement(ctx, param, values):
 @click.option("--map", "map_path", type=click.Path(dir_okay=False, allow_dash=True),
               help="Write the memory map (section, kind, start, end, words, module) to PATH or "
                    "- (stdout).")
-@fails_cleanly
+@_fails_cleanly
 def link_command(objects, placements, output, memory_words, map_path) -> None:
     """Link OBJECT files into a memory image that the machine loads."""
     with OutputSet({"-o": output, "--map": map_path}, objects, PROGRAM) as outputs:
@@ -252,7 +252,7 @@ def link_command(objects, placements, output, memory_words, map_path) -> None:
         report_errors(image.errors)
         if image.errors:
             sys.exit(1)
-        outputs.write(output, image_text(image, list(objects)))
+        outputs.write(output, linked_image_text(image, list(objects)))
         if map_path:
             outputs.write(map_path, map_text(memory_map(modules, image)))
         outputs.commit()

@@ -53,8 +53,8 @@ def _nothing() -> None:
 
 
 @contextmanager
-def held() -> Iterator[None]:
-    """``with held():`` - a few steps that must not be cut in half (the renames that put a
+def uninterrupted() -> Iterator[None]:
+    """``with uninterrupted():`` - a few steps that must not be cut in half (the renames that put a
     command's outputs in place): a SIGINT that comes inside is held back, whatever handles it,
     and handed to that handler when the block ends (Python's: ``KeyboardInterrupt`` there)."""
     if threading.current_thread() is not threading.main_thread():

@@ -27,11 +27,11 @@ outputs there are a ``UsageError``.
 
 ``commit()`` then flushes standard output and writes the special files (what cannot be taken
 back comes first: if that fails, no file has been replaced), and renames every temporary file
-over its target with SIGINT held (``interrupts.held``: Ctrl-C then acts after the last rename).
-If a rename fails, the files already renamed are put back (each old file is kept as a hard link
-until the end). Leaving the ``with`` block without ``commit()`` (any error, Ctrl-C) removes every
-temporary file: every old file is as it was. A new file gets the umask's permissions, a
-replaced one keeps its own.
+over its target with SIGINT held (``interrupts.uninterrupted``: Ctrl-C then acts after the
+last rename). If a rename fails, the files already renamed are put back (each old file is kept
+as a hard link until the end). Leaving the ``with`` block without ``commit()`` (any error,
+Ctrl-C) removes every temporary file: every old file is as it was. A new file gets the umask's
+permissions, a replaced one keeps its own.
 """
 from __future__ import annotations
 
@@ -247,7 +247,7 @@ class OutputSet:
 
     def _stage(self, path: str, raw: bytes) -> None:
         target = self._targets[path][0]
-        with interrupts.held():                     # no temporary file made and not known
+        with interrupts.uninterrupted():                     # no temporary file made and not known
             fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(target)}.", suffix=".tmp",
                                        dir=os.path.dirname(target))
             old, self._staged[path] = self._staged.get(path), tmp
@@ -272,7 +272,7 @@ class OutputSet:
         sys.stdout.flush()                      # an OSError here: "standard output: ..."
         for path, raw in self._through:
             self._guard(path, _write_through, self._targets[path][0], raw)
-        with interrupts.held():
+        with interrupts.uninterrupted():
             done: list[tuple[str, str | None, bool]] = []  # (target, old file's link, existed)
             try:
                 for path, tmp in self._staged.items():
@@ -317,7 +317,7 @@ class OutputSet:
         return self
 
     def __exit__(self, *exc) -> None:
-        with interrupts.held():
+        with interrupts.uninterrupted():
             for tmp in self._staged.values():
                 _unlink(tmp)
             self._staged.clear()

@@ -129,11 +129,12 @@ def test_headroom_is_the_largest_word_over_full_scale(planted):
     a, _ = planted
     flight = harness.fly("liftoff", 12.0, image=patched_image(PLANT))
     for symbol in ("MPITCHM", "MXC", "UWD"):
-        w = np.abs(V.signed(flight.words[symbol]))
+        w = np.abs(V.signed_words(flight.words[symbol]))
         assert a.headroom[symbol].max_fraction == w.max() / 32768
         assert a.headroom[symbol].frames_near == int(np.sum(w >= hr.NEAR * 32768))
     low = a.headroom["MPITCHL"]
-    pair = V.signed(flight.words["MPITCHM"]) * 65536 + flight.words["MPITCHL"].astype(np.int64)
+    high = V.signed_words(flight.words["MPITCHM"])
+    pair = high * 65536 + flight.words["MPITCHL"].astype(np.int64)
     assert low.max_fraction == np.abs(pair).max() / 2**31 and low.pair == "MPITCHM"
     assert a.headroom["MPITCHM"].pair == "MPITCHL"
     shares = [h.max_fraction for h in a.headroom.values() if h.kind in hr.SCALED]
@@ -195,7 +196,7 @@ def test_the_annotated_listing_names_counts_and_headroom(tmp_path):
     count = int(flight.events[0x206D, 0])
     row = next(r for r in text.splitlines() if "ADD    MPITCHDL" in r)
     assert row.split("|")[0].split() == [str(count), "low-word"]
-    room = np.abs(V.signed(flight.words["MXC"])).max() / 32768
+    room = np.abs(V.signed_words(flight.words["MXC"])).max() / 32768
     row = next(r for r in text.splitlines() if r.endswith("STA    MXC"))
     assert row.split("|")[0].split() == [f"{room:.1%}"]
     assert text.count("==== ") == 5 and "==== MOTOUT" in text

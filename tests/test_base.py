@@ -89,7 +89,7 @@ def test_the_achieved_pose_is_the_forward_kinematics_of_the_legs():
 def test_a_flight_carries_the_actuator_legs_and_the_achieved_motion():
     f = harness.fly("rest", 2.0)
     k = motout.image_constants(harness.build_image())
-    words = np.stack([V.signed(f.words[n]) for n in motout.LEGS], axis=1)
+    words = np.stack([V.signed_words(f.words[n]) for n in motout.LEGS], axis=1)
     np.testing.assert_array_equal(f.actuator_legs, k.lengths_m(words))
     a = f.achieved
     assert np.abs(a.poses).max() < 1e-4 and np.abs(a.rates).max() < 1e-4

@@ -389,7 +389,7 @@ def test_kss747_cache_lists_damaged_and_stale_entries(caches):
     h = fly("roll", 1.0)
     entry = cache.path_for(h.meta["cache_key"])
     stale = flights / name(1)                    # a flight of this name's key no longer
-    stale.write_bytes(cache.encode(name(1)[6:-4], h))
+    stale.write_bytes(cache.encode_entry(name(1)[6:-4], h))
     broken = flights / name(2)
     broken.write_bytes(b"PK not a zip")
     code, out, err = run("--list", "--json")

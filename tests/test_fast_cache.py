@@ -188,7 +188,7 @@ def test_a_flight_cut_into_slices_is_the_same_flight(monkeypatch, slice_size):
     from kss747 import variables as V
     image = harness.build_image()
     addresses, words = harness.input_words("aileron-step", 3.0)
-    outputs = [V.address(symbol, image.symbols) for symbol in V.RECORDED]
+    outputs = [V.symbol_address(symbol, image.symbols) for symbol in V.RECORDED]
 
     def flight():
         m = Machine()
@@ -224,7 +224,7 @@ def test_300_kss_frames_agree_on_both_interpreters(inputs):
     if inputs == "random":
         words = np.random.default_rng(1975).integers(0, 0x10000, words.shape, dtype=np.uint16)
         words[:, list(V.INPUTS).index("ACTFLG04")] = 0
-    outputs = [V.address(symbol, image.symbols) for symbol in V.RECORDED]
+    outputs = [V.symbol_address(symbol, image.symbols) for symbol in V.RECORDED]
     runs = []
     for use_fast in (True, False):
         m = Machine()

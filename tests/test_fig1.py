@@ -3,7 +3,7 @@
 Rule: at the listing's 4 rad/s^2 the cab's roll-acceleration sum SROLLDD is about half the
 aircraft's p dot (the half-scale roll cue); at the summation section's 2 rad/s^2 it agrees with
 it (Fig. 1c: "the rotational accelerations agree very well"). The sweep's input scaling
-``scale = { VRRD = 2 }`` and ``fig1.flight(2)`` are the same run.
+``scale = { VRRD = 2 }`` and ``fig1.scaled_flight(2)`` are the same run.
 """
 import inspect
 
@@ -17,7 +17,7 @@ from kss747.scenarios import Scenario
 
 @pytest.fixture(scope="module")
 def flights():
-    return {scale: fig1.flight(scale) for scale in fig1.SCALES}
+    return {scale: fig1.scaled_flight(scale) for scale in fig1.SCALES}
 
 
 def test_the_scale_is_the_documented_assumption():

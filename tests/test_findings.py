@@ -54,7 +54,7 @@ def test_the_washout_stops_on_one_lsb_of_its_product():
 
 
 def test_return_to_ground_leaves_the_body_filters_to_tilt_the_cab_again():
-    r = findings.return_to_ground(90.0)
+    r = findings.return_to_ground_attitudes(90.0)
     assert abs(r["MPITCHSM_at_release_deg"]) < 0.1 and abs(r["MROLLSM_at_release_deg"]) < 0.1
     assert abs(r["MPITCHM_at_release_deg"]) > 1 and abs(r["MROLLM_at_release_deg"]) > 1
     assert r["MPITCHC_emulator_at_60s_deg"] == pytest.approx(-3.4, abs=0.1)

@@ -111,7 +111,7 @@ def test_the_reports_have_a_short_repr():
     r = tr.from_flight(harness.fly("rest", 1.0, profile=True), DEFAULT_TIMING)
     assert "MAINMN1" in short(r)
     h = np.exp(1j * np.linspace(0, 1, 3)) * 2
-    result = omct.Result((0.1, 1.0, 10.0), {n: {"emulated": omct.Response(h, h * 0)}
+    result = omct.OmctResult((0.1, 1.0, 10.0), {n: {"emulated": omct.FrequencyResponse(h, h * 0)}
                                             for n in omct.TESTS}, 1.0, {})
     text = short(result)
     assert "test 10" in text and "gain 2 .. 2" in text

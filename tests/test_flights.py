@@ -146,11 +146,11 @@ def test_a_long_flight_reports_its_progress(monkeypatch):
     monkeypatch.setattr(model, "PROGRESS_FRAMES", 40)
     seen = []
     with progress.reporting(lambda done, total: seen.append((done, total))):
-        flown.fly("roll", 5.0)                                      # 100 frames, 99 flown
-        flown.fly("roll", 5.0)                                      # cached: no report
-        flown.fly("roll", 2.0)                                      # short: no report
+        flown.flown_history("roll", 5.0)                                      # 100 frames, 99 flown
+        flown.flown_history("roll", 5.0)                                      # cached: no report
+        flown.flown_history("roll", 2.0)                                      # short: no report
     assert seen == [(40, 99), (80, 99), (99, 99)]
-    flown.fly("roll", 4.0)                                          # outside: no report
+    flown.flown_history("roll", 4.0)                                          # outside: no report
     assert len(seen) == 3
 
 

@@ -187,7 +187,7 @@ def test_ground_transition_holds_21_frames(flights, name, start):
     stop = f.words["STOPFLAG"]
     assert np.all(stop[k0:k0 + 21] == 0xFFFF)
     assert stop[k0 + 21] == 0 and (k0 == 0 or stop[k0 - 1] == 0)
-    assert V.signed(f.words["TIMER"][k0:k0 + 21]).tolist() == list(range(-20, 1))
+    assert V.signed_words(f.words["TIMER"][k0:k0 + 21]).tolist() == list(range(-20, 1))
     for symbol in ("BXDM", "BXM", "BPITCHDM", "BPITCHM"):
         held = f.words[symbol][k0:k0 + 21]
         assert np.all(held == held[0]), symbol

@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from sigma2.asm import assemble_lines
-from sigma2.asm.linker import image_text, link
+from sigma2.asm.linker import link, linked_image_text
 from sigma2.asm.objfile import object_text, read_object
 from sigma2.cli import main
 from sigma2.errors import SourceError, SourceErrors
@@ -79,7 +79,7 @@ def check_read_and_link(tmp_path_factory, text: str) -> None:
     image = link(modules, places)
     assert all(isinstance(e, SourceError) for e in image.errors + image.warnings)
     if not image.errors:
-        parse_image(image_text(image, [str(path)]))
+        parse_image(linked_image_text(image, [str(path)]))
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])

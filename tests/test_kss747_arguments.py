@@ -142,9 +142,9 @@ def test_variables_take_symbols_as_str():
     with pytest.raises(Kss747ArgumentTypeError, match="symbol must be a str"):
         V.variable([])
     with pytest.raises(Kss747ArgumentTypeError, match="symbols must be a dict"):
-        V.address("MXC", 5)
+        V.symbol_address("MXC", 5)
     with pytest.raises(Kss747ArgumentTypeError, match=r"symbols\['MXC'\] must be an int"):
-        V.address("MXC", {"MXC": "a"})
+        V.symbol_address("MXC", {"MXC": "a"})
 
 
 def test_to_words_takes_numbers_and_a_limit_triple():
@@ -318,7 +318,7 @@ def _calls():
         st.tuples(st.just(V.to_si), st.tuples(_either(st.sampled_from(list(V.VARIABLES))),
                                               _either(st.lists(st.integers(0, 65535)))),
                   st.just({})),
-        st.tuples(st.just(V.address), st.tuples(_either(st.just("MXC")),
+        st.tuples(st.just(V.symbol_address), st.tuples(_either(st.just("MXC")),
                                                 _either(st.just({"MXC": 0x800}))),
                   st.just({})),
         st.tuples(st.just(scenario_files.read_history), st.tuples(ANYTHING), st.just({})),

@@ -26,7 +26,7 @@ def looky():
 def test_the_error_gains_follow_from_the_base():
     """F(z) -> B T / 2 at low frequency (the backward differences lag the derivatives by half
     a frame), its peak 0.0101 s^2; the held lag's gain peaks at 1.0057 (zeta = 0.667)."""
-    sup_f, sup_g = LL.gains()
+    sup_f, sup_g = LL.sup_gains()
     assert sup_f == pytest.approx(0.01012, abs=1e-5) and sup_g == pytest.approx(1.0057, abs=1e-4)
     num, den = LL.hold_and_lag()
     z = np.exp(1j * 1e-2 * 0.05)
@@ -50,7 +50,7 @@ def test_linear_frames_leave_two_seconds_after_a_limit():
 def test_the_achieved_motion_follows_the_uncompensated_one(name, looky):
     flight = harness.fly(name, 60.0)
     assert LL.linear_frames(flight.achieved.limits, flight.discretes["freeze"]).sum() > 800
-    for axis, r in LL.check(flight, looky).items():
+    for axis, r in LL.check_against_theory(flight, looky).items():
         if r.signal < (1e-3 if axis in "xyz" else 1e-4):
             continue                                    # this axis hardly moves
         assert r.error <= r.tolerance, (axis, r)
@@ -70,5 +70,5 @@ def test_a_base_the_lead_does_not_fit_fails_the_check(looky, monkeypatch):
     with monkeypatch.context() as patch:
         patch.setattr(base, "actuator", lambda geometry=None: slow)
         flight = harness.fly("aileron-step", 60.0)
-    rows = LL.check(flight, looky)
+    rows = LL.check_against_theory(flight, looky)
     assert rows["y"].error > 3 * rows["y"].tolerance and rows["y"].delay > 0.1

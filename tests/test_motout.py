@@ -29,7 +29,7 @@ def hold(pose, frames: int) -> np.ndarray:
 def steps_of(block) -> np.ndarray:
     """The float64 transform of block words, in actuator word steps from LEGZERO."""
     lsb = np.array([V.variable(s).lsb for s in V.MOTION_BLOCK])
-    return (pf.leg_lengths(V.signed(block) * lsb) - K.legzero_m) / motout.LEG_LSB
+    return (pf.leg_lengths(V.signed_words(block) * lsb) - K.legzero_m) / motout.LEG_LSB
 
 
 def heave_to(length: float) -> float:
@@ -90,9 +90,10 @@ def test_motout_runs_after_mainmn2_on_the_block_of_every_frame():
     f = harness.fly("aileron-step", 12.0)
     block = np.stack([f.words[s] for s in V.MOTION_BLOCK], axis=1)
     out, raw = motout.run_block(block, IMAGE)
-    np.testing.assert_array_equal(out, np.stack([V.signed(f.words[s]) for s in motout.LEGS], 1))
-    np.testing.assert_array_equal(raw,
-                                  np.stack([V.signed(f.words[s]) for s in motout.RAW_LEGS], 1))
+    def legs(names):
+        return np.stack([V.signed_words(f.words[s]) for s in names], 1)
+    np.testing.assert_array_equal(out, legs(motout.LEGS))
+    np.testing.assert_array_equal(raw, legs(motout.RAW_LEGS))
     assert len(set(map(tuple, out))) > 100                   # the legs really move
 
 

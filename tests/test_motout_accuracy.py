@@ -20,7 +20,7 @@ at most) and nowhere in the stroke (0.93 mm at most)."""
 
 
 def words(flight, names):
-    return np.stack([V.signed(flight.words[n]) for n in names], axis=1)
+    return np.stack([V.signed_words(flight.words[n]) for n in names], axis=1)
 
 
 @pytest.fixture(scope="module")

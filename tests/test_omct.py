@@ -61,7 +61,7 @@ def test_cues_refuse_what_they_cannot_form():
         cues.cab({"MYAWSM": np.zeros(3)})
 
 
-def _largest_angle(test: omct.Test, result: omct.Result) -> np.ndarray:
+def _largest_angle(test: omct.Test, result: omct.OmctResult) -> np.ndarray:
     """Per frequency: the largest angle of the run (rad), the aircraft's attitude amplitude or
     the cab's angle amplitude as the prediction has it."""
     out = []

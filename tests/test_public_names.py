@@ -13,14 +13,44 @@ sys.path.insert(0, str(ROOT / "tools"))
 import public_names  # noqa: E402
 
 ALLOWED = frozenset("""
-OutputSet  Plan Response Result   Tables achieved address as_json
-assemble_lines cache_directory check check_output clear  describe encode
-execute fails_cleanly fit flight fly format_text gains held image_text limit link main names
-parameters  plot results return_to_ground run signed table text unpack
+OutputSet as_json cache_directory check_output execute link main names plot run table text
 """.split())
-"""Names defined in several modules when the rule came; Flight, Run, csv_text and
-written were made one each (aircraft.model.Session, reference.ModelRun, sweep.table_csv,
-cli.common.note_written)."""
+"""The names left, and why each stays:
+
+- ``OutputSet``, ``check_output``: ``kss747.outputs`` is ``sigma2.outputs``' API under the same
+  names, raising kss747's ``OutputError`` (a caller switches packages, not names).
+- ``as_json``, ``plot``, ``table``, ``text``: a report module's verbs, called through the module
+  (``compare_report.table``, ``omct_report.text``, ``perception.table``, ``fig1.plot``);
+  ``sigma2.checks.text`` is one of the argument-check family (``checks.real``, ``checks.path``).
+- ``run``: a model's or engine's verb (``omct.run``, ``washout.run``, ``reference.run``,
+  ``kss747.__main__.run``; ``sigma2.fast.run`` and ``sigma2.translate.run``: the engines).
+- ``execute``: ``cpu.execute`` and ``semantics.execute``, the engines' own (not renamed here: the
+  engine files are another change's).
+- ``cache_directory``: ``translate.cache_directory()`` (the translation cache's path) and
+  ``files.cache_directory(path)`` (make one private), which the translator calls.
+- ``link``: ``asm.linker.link`` (object modules -> image) and ``kernels.link`` (the kernel
+  library into the translator's LLVM module), each called through its module.
+- ``main``: ``kss747.cli.main`` and ``sigma2.cli.main`` (the console scripts, kept as they are)
+  and ``aircraft.variant.main`` (``tools/aircraft_variant.py``).
+- ``names``: ``catalog.names()`` (the scenario names, docs/scenarios.md),
+  ``cue_columns.names(options)`` (its caller is ``kss747.sweep.table``) and ``kernels.names()``.
+
+Made one each since the rule came: Flight, Run, csv_text, written (aircraft.model.Session,
+reference.ModelRun, sweep.table_csv, cli.common.note_written); body_rates (kinematics; the
+cues' attitude-history form is private); Parameter, Row, Symbol, compare, parse (the report's
+reader in kss747.transcription: Table2Parameter, ErrataRow, PrintedSymbol, compare_part,
+read_appendix_b); Plan, Response, Result (omct_runs.OmctRun, omct.FrequencyResponse,
+omct.OmctResult); Tables (timing_report.ReportTables); achieved (cues.achieved_cues); address
+(variables.symbol_address); assemble_lines (the assembler's own: assembler.run_passes); check
+(lead_lag.check_against_theory, scenario_params.checked_values); clear, describe, encode, limit,
+format_text (cache_report.clear_cache / format_report, aircraft.cache.describe_entry /
+encode_entry / size_limit); fails_cleanly (sigma2.cli's is private); fit, gains
+(lead_lag.fit_gain_delay / sup_gains); flight (fig1.scaled_flight); fly
+(aircraft.flown.flown_history; ``kss747.aircraft.fly`` stays its lazy alias); held
+(sigma2.interrupts.uninterrupted); image_text (asm.linker.linked_image_text); parameters
+(perception.vestibular_parameters, washout.filter_parameters); results (looky.result_words);
+return_to_ground (findings.return_to_ground_attitudes); signed (variables.signed_words, beside
+the scalar isa.signed); unpack (view.packing.unpack_series)."""
 
 
 def test_no_new_public_name_is_defined_twice():

@@ -68,7 +68,7 @@ def _per_frame(words, image) -> dict[str, np.ndarray]:
         m.p = harness.FRAME_START
         assert m.run(until=harness.FRAME_END, max_instructions=20000).value == "breakpoint"
         for n in names:
-            out[n][i] = ref.signed(m.mem[image.symbols[n]])
+            out[n][i] = ref.signed_words(m.mem[image.symbols[n]])
     return out
 
 

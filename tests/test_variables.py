@@ -88,14 +88,14 @@ def test_discrete_words(name, on, off):
     _, words = V.discrete_words(name, [True, False])
     assert words.tolist() == [on, off]
     if name == "on_ground":
-        assert V.signed(words)[0] < 0
+        assert V.signed_words(words)[0] < 0
 
 
 def test_unknown_symbol_is_a_typed_error():
     with pytest.raises(V.UnknownVariableError, match="NOPE"):
         V.variable("NOPE")
     with pytest.raises(V.UnknownVariableError, match="not in the linked image"):
-        V.address("MXC", {})
+        V.symbol_address("MXC", {})
 
 
 def test_every_variable_is_a_word_of_the_linked_image():
@@ -104,12 +104,12 @@ def test_every_variable_is_a_word_of_the_linked_image():
     prove them."""
     from kss747.harness import build_image
     symbols = build_image().symbols
-    addresses = [V.address(s, symbols) for s in V.VARIABLES]
+    addresses = [V.symbol_address(s, symbols) for s in V.VARIABLES]
     assert len(set(addresses)) == len(addresses)
     for symbol, at in (("MFXWB", 0x10A8), ("VCSAB", 0x0851), ("VBOG", 0x08B3), ("MXC", 0x10C3),
                        ("MROLLC", 0x10C8), ("ACTFLG04", 0x0FE0), ("DISOP075", 0x01B9)):
-        assert V.address(symbol, symbols) == at
-    assert V.address("MZ", symbols) == symbols["MOTION"] - 4
+        assert V.symbol_address(symbol, symbols) == at
+    assert V.symbol_address("MZ", symbols) == symbols["MOTION"] - 4
 
 
 def test_discrete_masks_are_the_listing_constants():

@@ -39,7 +39,7 @@ def page_json(text: str) -> dict:
 def test_the_page_holds_every_frame_words_exactly_the_rest_as_float32(flight_file):
     saved = read_flight(str(flight_file))
     data = page_data(saved, "f.npz")
-    series = packing.unpack(data["series"])
+    series = packing.unpack_series(data["series"])
     a = arrays(flight_file)
     assert data["series"]["frames"] == 400 == len(a["t"])
     for s in V.MOTION_BLOCK + ("MROLLMD", "SROLLDD", "MYAWDD"):
@@ -90,7 +90,7 @@ def test_achieved_motion_is_shown_beside_the_commanded(flight_file, tmp_path):
     data = page_data(read_flight(path), "ach.npz")
     assert data["info"]["achieved"] and data["achieved_pose"] == [
         f"achieved_{a}" for a in pf.AXES]
-    series = packing.unpack(data["series"])
+    series = packing.unpack_series(data["series"])
     a = arrays(path)
     np.testing.assert_array_equal(series["achieved_phi"], a["achieved_phi"].astype(np.float32))
     roles = [t["role"] for t in data["charts"][0][0]["traces"]]
@@ -104,7 +104,7 @@ def test_a_flown_file_shows_the_achieved_motion_of_its_flight(tmp_path):
     path = saved_flight(tmp_path / "flown.npz", "aileron-step", 5.0, achieved_motion=True)
     data = page_data(read_flight(str(path)), "flown.npz")
     assert data["info"]["achieved"]
-    series = packing.unpack(data["series"])
+    series = packing.unpack_series(data["series"])
     poses = harness.fly("aileron-step", 5.0).achieved.poses
     np.testing.assert_array_equal(series["achieved_theta"], poses[:, 4].astype(np.float32))
 
@@ -137,7 +137,7 @@ def test_a_flight_hour_page_is_under_10_mb_and_keeps_every_frame(tmp_path):
     assert not re.search(r"https?:", text, re.I)
     data = page_json(text)
     assert data["series"]["frames"] == data["info"]["frames"] == 72_000
-    series = packing.unpack(data["series"])
+    series = packing.unpack_series(data["series"])
     with np.load(path) as z:
         np.testing.assert_array_equal(series["MPITCHC"], z["MPITCHC"])
         np.testing.assert_array_equal(series["in_VPRD"], z["in_VPRD"].astype(np.float32))

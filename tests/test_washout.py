@@ -9,7 +9,7 @@ from scipy import signal
 from kss747 import washout as W
 from kss747.frame import FRAME_S
 
-FILTERS = {k: v for k, v in W.parameters().items() if "zeta" in v}
+FILTERS = {k: v for k, v in W.filter_parameters().items() if "zeta" in v}
 FREQ_HZ = np.logspace(-3, np.log10(2.0), 60)          # up to 2 Hz, a tenth of the frame rate
 
 

@@ -17,7 +17,7 @@ def main() -> None:
     for key, value in findings.dead_zone().items():
         print(f"  {key:28s} {value:.4g}")
     print("return-to-ground:")
-    for key, value in findings.return_to_ground().items():
+    for key, value in findings.return_to_ground_attitudes().items():
         print(f"  {key:32s} {value:+.4g}")
     if "--plot" in sys.argv:
         c = compare.compare_scenario(catalog.get("aileron-step"), 3600.0)

@@ -84,7 +84,7 @@ def variables_table(image: harness.KssImage) -> str:
             "|---|---|---|---|---|---|---|---|---|"]
     sources = definers(image)
     for v in V.VARIABLES.values():
-        address = V.address(v.symbol, image.symbols)
+        address = V.symbol_address(v.symbol, image.symbols)
         section = _section_of(address, image)
         where = f"{address:04X}" + (f" ({section}+{address - image.sections[section][0]:04X})"
                                     if section else "")

@@ -13,7 +13,7 @@ from kss747 import lead_lag as LL
 
 def main() -> None:
     looky = compare.looky_error_lsb()
-    sup_f, sup_g = LL.gains()
+    sup_f, sup_g = LL.sup_gains()
     print(f"sup|F| = {sup_f:.5f} s^2, sup|G| = {sup_g:.4f}")
     print("| scenario | axis | x_m RMS | error RMS | tolerance | without lead | command - x_ref "
           "| gain, delay | without lead: gain, delay |")
@@ -21,7 +21,7 @@ def main() -> None:
     for name in catalog.names():
         flight = harness.fly(name, 60.0)
         linear = int(LL.linear_frames(flight.achieved.limits, flight.discretes["freeze"]).sum())
-        for axis, r in LL.check(flight, looky).items():
+        for axis, r in LL.check_against_theory(flight, looky).items():
             unit = 1e3
             if r.signal < (1e-3 if axis in "xyz" else 1e-4):
                 continue

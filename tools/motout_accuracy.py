@@ -21,7 +21,7 @@ def main() -> None:
     for name in catalog.names():
         f = harness.fly(name, 60.0)
         block = np.stack([f.words[s] for s in V.MOTION_BLOCK], axis=1)
-        legs = [np.stack([V.signed(f.words[n]) for n in names], axis=1)
+        legs = [np.stack([V.signed_words(f.words[n]) for n in names], axis=1)
                 for names in (motout.LEGS, motout.RAW_LEGS)]
         acc = A.measure(block, *legs, looky_lsb=looky)
         s = acc.summary()

@@ -20,8 +20,8 @@ __all__ = ["FLOWN", "SECONDS", "AircraftError", "fly", "turbulence"]
 
 
 def __getattr__(name: str):
-    """``fly``: ``kss747.aircraft.flown.fly``, imported (with JSBSim) on first use."""
+    """``fly``: ``kss747.aircraft.flown.flown_history``, imported (with JSBSim) on first use."""
     if name == "fly":
-        from kss747.aircraft.flown import fly  # deferred: JSBSim only when flying
-        return fly
+        from kss747.aircraft.flown import flown_history  # deferred: JSBSim only when flying
+        return flown_history
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

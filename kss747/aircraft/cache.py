@@ -1,5 +1,5 @@
 """Disk cache of flown histories: one compressed ``.npz`` per parameter set, refused unless it
-is whole; at most ``limit()`` bytes in all, the least recently used entries evicted first.
+is whole; at most ``size_limit()`` bytes in all, the least recently used entries evicted first.
 
 Directory: ``$KSS747_CACHE`` if set, else ``~/.cache/kss747``; files ``flown-<key>.npz`` where
 the key is the SHA-256 of the scenario name, its parameters, the duration in frames, the jsbsim
@@ -19,7 +19,7 @@ uint8, 8 x frames, least significant byte first), every member deflated at level
 exponent and high mantissa bytes of a smooth signal compress well, the low ones hardly, so
 a flown flight-hour takes 21 MB instead of the 40 MB of format 1 (``np.savez``, stored).
 A hit records the entry's last use (its modification time, ``files.read_cache_entry``); each
-entry written is followed by ``sigma2.cache_entries.evict`` down to ``limit()``.
+entry written is followed by ``sigma2.cache_entries.evict`` down to ``size_limit()``.
 """
 from __future__ import annotations
 
@@ -87,7 +87,7 @@ def path_for(key: str) -> Path:
     return cache_dir() / f"flown-{key}.npz"
 
 
-def limit() -> int:
+def size_limit() -> int:
     """bytes: the flight cache's size limit, ``$KSS747_CACHE_LIMIT`` (``500M``, ``2G``,
     ``1.5GiB``; ``0`` keeps nothing), else ``LIMIT``; an ``OutputError`` if it holds no
     size."""
@@ -100,9 +100,9 @@ def limit() -> int:
 def directory() -> str | None:
     """The cache directory, made private if it is missing (``files.cache_directory``), or None
     if it is not private to this user (a ``CacheWarning`` says so: the flight is not kept);
-    ``OutputError`` if it cannot be made or the limit is no size (``limit``): both before
+    ``OutputError`` if it cannot be made or the limit is no size (``size_limit``): both before
     anything is flown."""
-    limit()
+    size_limit()
     try:
         return files.cache_directory(str(cache_dir()))
     except UntrustedCache as exc:
@@ -126,7 +126,7 @@ def _from_planes(planes: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(planes.T).view("<f8").reshape(-1).astype(np.float64)
 
 
-def encode(key: str, h: History) -> bytes:
+def encode_entry(key: str, h: History) -> bytes:
     """The entry of ``h`` under ``key`` (``ENTRY_FORMAT``: the module docstring)."""
     arrays = {"t": h.t, "key": np.array(key), "meta": np.array(json.dumps(dict(h.meta)))}
     arrays.update({f"si/{k}": v for k, v in h.si.items()})
@@ -144,13 +144,13 @@ def encode(key: str, h: History) -> bytes:
 
 def save(key: str, h: History) -> None:
     """Put ``h`` in the cache (``directory()``) under its key (``files.write_cache_entry``),
-    then evict the least recently used entries beyond ``limit()`` (this one kept; ``0``:
+    then evict the least recently used entries beyond ``size_limit()`` (this one kept; ``0``:
     nothing is written). An entry that cannot be written, or is larger than the limit by
     itself, is a ``CacheWarning``."""
-    where, most = directory(), limit()
+    where, most = directory(), size_limit()
     if where is None or not most:
         return
-    data, name = encode(key, h), path_for(key).name
+    data, name = encode_entry(key, h), path_for(key).name
     if len(data) > most:
         warnings.warn(f"{os.path.join(where, name)}: the entry of "
                       f"{cache_entries.format_size(len(data))} is larger than the flight "
@@ -197,7 +197,7 @@ def _arrays(path: str, data: bytes, only=None) -> dict[str, np.ndarray]:
 
 
 def _meta(path: str, arrays: dict[str, np.ndarray]):
-    """The entry's meta (JSON: ``check_history`` or ``describe`` checks it is an object); a
+    """The entry's meta (JSON: ``check_history`` or ``describe_entry`` checks it is an object); a
     ``SourceError`` naming ``path`` if it is no JSON string."""
     meta = arrays.get("meta")
     try:
@@ -249,7 +249,7 @@ def load(key: str, frames: int) -> History | None:
         return None
 
 
-def describe(where: str, name: str) -> dict:
+def describe_entry(where: str, name: str) -> dict:
     """What the entry ``name`` of the cache directory ``where`` holds, read without recording
     a use: ``scenario``, ``params``, ``frames``, ``seconds`` and ``current`` (whether this
     program would read it: its key is the one of that flight now; an entry of an older

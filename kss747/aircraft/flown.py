@@ -1,6 +1,6 @@
 """Flying a flown scenario: our 747 variant from the trim point of its plan
-(``kss747.aircraft.plans``) under its scripted pilot in JSBSim; ``fly`` flies it (or takes it
-from the disk cache) and samples it to 20 Hz by the rule of ``sampling``.
+(``kss747.aircraft.plans``) under its scripted pilot in JSBSim; ``flown_history`` flies it (or
+takes it from the disk cache) and samples it to 20 Hz by the rule of ``sampling``.
 """
 from __future__ import annotations
 
@@ -73,7 +73,7 @@ def fly_fresh(name: str, seconds: float, progress: Progress | None = None,
     return history(flight.fly(frames - 1, progress), meta)
 
 
-def fly(name: str, seconds: float, use_cache: bool = True, **params: object) -> History:
+def flown_history(name: str, seconds: float, use_cache: bool = True, **params: object) -> History:
     """The 20 Hz history of scenario ``name`` for ``seconds``, from the disk cache if it holds
     this exact flight (name, parameters, duration, jsbsim version, ``cache.CODE_VERSION``)."""
     checks.flag(use_cache, "use_cache")

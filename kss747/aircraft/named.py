@@ -23,9 +23,9 @@ from kss747.scenarios import History, Scenario
 
 
 def _flown(name: str, seconds: float, params: Mapping[str, object]) -> History:
-    """The history of flown scenario ``name`` (``kss747.aircraft.flown.fly``)."""
+    """The history of flown scenario ``name`` (``kss747.aircraft.flown.flown_history``)."""
     from kss747.aircraft import flown  # deferred: JSBSim is loaded only to fly
-    return flown.fly(name, seconds, **params)
+    return flown.flown_history(name, seconds, **params)
 
 
 def _scenario(name: str, description: str, parameters: tuple = (), configure=None,

@@ -48,7 +48,8 @@ def _brakes(x: float) -> dict[str, float]:
 
 @dataclass(frozen=True)
 class Plan:
-    """What ``fly`` needs: loading, trim, pilot (script and loops), settings, seed."""
+    """What ``flown.flown_history`` needs: loading, trim, pilot (script and loops), settings,
+    seed."""
 
     load: Loading
     trim: Trim
@@ -151,7 +152,7 @@ TURBULENCE_PARAMETERS = (SEVERITY, SEED, TURBULENCE_MODEL)
 
 def turbulence_plan(severity: int = SEVERITY.default, seed: int = SEED.default,
                 model: str = TURBULENCE_MODEL.default) -> Plan:
-    severity, seed, model = scenario_params.check("turbulence", TURBULENCE_PARAMETERS,
+    severity, seed, model = scenario_params.checked_values("turbulence", TURBULENCE_PARAMETERS,
                                                   severity=severity, seed=seed, model=model)
     settings = {"atmosphere/turb-type": TURBULENCE_MODELS[model],
                 "atmosphere/turbulence/milspec/severity": severity}

@@ -58,11 +58,11 @@ def headroom(words: Mapping[str, np.ndarray]) -> dict[str, Headroom]:
     for symbol, w in words.items():
         v = V.variable(symbol)
         if v.kind == "low":
-            value = V.signed(words[v.pair]) * 65536 + np.asarray(w, dtype=np.int64)
+            value = V.signed_words(words[v.pair]) * 65536 + np.asarray(w, dtype=np.int64)
             share = np.abs(value) / 2.0**31
             si = value * v.lsb
         else:
-            share = np.abs(V.signed(w)) / V.WORD_STEPS
+            share = np.abs(V.signed_words(w)) / V.WORD_STEPS
             si = V.to_si(symbol, w)
         k = int(np.argmax(share)) if len(share) else 0
         out.append(Headroom(symbol, v.kind, v.role, float(share[k]) if len(share) else 0.0,

@@ -28,10 +28,10 @@ def cache_cmd(listed: bool, clear_flights: bool, clear_translations: bool,
     if cleared and listed:
         raise click.UsageError("--list shows the caches; it takes no --clear")
     if cleared:
-        done = {k.key: cr.clear(k) for k in cleared}
+        done = {k.key: cr.clear_cache(k) for k in cleared}
         click.echo(json.dumps({"cleared": done}, indent=1) if as_json else
                    "\n".join(cr.format_cleared(k, done[k.key]) for k in cleared))
         return
     found = {k.key: cr.report(k, listed) for k in cr.KINDS}
     click.echo(json.dumps(found, indent=1) if as_json else
-               "\n".join(cr.format_text(k, found[k.key]) for k in cr.KINDS))
+               "\n".join(cr.format_report(k, found[k.key]) for k in cr.KINDS))

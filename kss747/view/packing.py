@@ -10,7 +10,7 @@ base64 encoded:
   3 m leg, 0.1 urad on an angle).
 
 The page inflates them with the browser's own ``DecompressionStream('deflate')``
-(``assets/data.js``); ``unpack`` is the same decoding in Python (the tests').
+(``assets/data.js``); ``unpack_series`` is the same decoding in Python (the tests').
 """
 from __future__ import annotations
 
@@ -52,7 +52,7 @@ def _unblock(block: Mapping, frames: int, dtype: str) -> np.ndarray:
     return np.ascontiguousarray(planes).view(dtype)[:, :, 0]
 
 
-def unpack(packed: Mapping) -> dict[str, np.ndarray]:
+def unpack_series(packed: Mapping) -> dict[str, np.ndarray]:
     """{name: (F,) values} of a ``pack`` result as the page decodes it: float32 series, and
     words times their LSB (float64)."""
     frames = packed["frames"]

@@ -31,7 +31,7 @@ def assemble_lines(lines: list[str], file: str, name: str | None = None,
     file = checks.path(file, "file")
     if name is not None and not checks.text(name, "name"):
         raise ArgumentError("name must not be empty (None: the module name of the file)")
-    return assembler.assemble_lines(list(lines), file, name, _xref(xref), load_xrefs=load_xrefs)
+    return assembler.run_passes(list(lines), file, name, _xref(xref), load_xrefs=load_xrefs)
 
 
 def assemble_file(path: str, xref: dict[str, Symbol] | None = None) -> Assembly:

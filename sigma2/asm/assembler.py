@@ -247,11 +247,12 @@ def _pass2(p: PassState) -> None:
             p.report(stmt, err)
 
 
-def assemble_lines(lines: list[str], file: str, name: str | None = None,
-                   xref: dict[str, Symbol] | None = None,
-                   including: frozenset[str] = frozenset(),
-                   load_xrefs: XrefLoader | None = None) -> Assembly:
-    """Assemble source lines; errors are collected in ``Assembly.errors`` (never raised).
+def run_passes(lines: list[str], file: str, name: str | None = None,
+               xref: dict[str, Symbol] | None = None,
+               including: frozenset[str] = frozenset(),
+               load_xrefs: XrefLoader | None = None) -> Assembly:
+    """The two passes over source lines; errors are collected in ``Assembly.errors`` (never
+    raised; ``sigma2.asm.assemble_lines`` is this with its arguments checked).
 
     ``xref`` holds symbols of definitions files given by the caller; ``including`` the files
     whose ``*#XREF`` lines led to this one (to refuse a cycle); ``load_xrefs`` reads the files

@@ -167,7 +167,7 @@ def link(modules: list[Module], placements: dict[str, int],
     return LinkedImage(words, dict(placements), values, entry, errors, warnings)
 
 
-def image_text(image: LinkedImage, sources: list[str]) -> str:
+def linked_image_text(image: LinkedImage, sources: list[str]) -> str:
     """The image file (``sigma2.image``): comments naming the inputs and placements, the entry
     line, then ``LLLL WWWW``."""
     comments = [f"sigma2 image linked from {' '.join(sources)}"]

@@ -11,7 +11,7 @@ from sigma2 import checks, text
 from sigma2.errors import ArgumentError, SourceError, UnreadableSource
 from sigma2.files import SOURCE_LIMIT, read_input
 
-from .assembler import Assembly, assemble_lines, xref_symbols
+from .assembler import Assembly, run_passes, xref_symbols
 from .symbols import Symbol
 
 _CONTROL = re.compile("[\x00-\x08\x0b\x0e-\x1f]")
@@ -58,7 +58,7 @@ def load_xrefs(paths: list[str], including: frozenset[str] = frozenset(),
             errors.append(UnreadableSource(SourceError(path, 0, 0, str(err))))
             continue
         try:
-            assembly = assemble_lines(lines, path, including=including, load_xrefs=load_xrefs)
+            assembly = run_passes(lines, path, including=including, load_xrefs=load_xrefs)
         except SourceError as err:
             errors.append(err)
             continue

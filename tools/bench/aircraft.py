@@ -33,11 +33,11 @@ from kss747.aircraft.model import DT, Session
 
 HERE = Path(__file__).resolve().parents[2]
 CHILD = """import os, sys, tempfile, time
-from kss747.aircraft import flown
+from kss747 import aircraft
 with tempfile.TemporaryDirectory() as cache:
     os.environ["KSS747_CACHE"] = cache
     t, c = time.perf_counter(), time.process_time()
-    flown.fly(sys.argv[1], float(sys.argv[2]))
+    aircraft.fly(sys.argv[1], float(sys.argv[2]))
     print(time.perf_counter() - t, time.process_time() - c)
 """
 
@@ -46,7 +46,7 @@ def flown_hour(name: str, seconds: float) -> float:
     with tempfile.TemporaryDirectory() as cache:
         os.environ["KSS747_CACHE"] = cache
         t = time.perf_counter()
-        flown.fly(name, seconds)
+        flown.flown_history(name, seconds)
         return time.perf_counter() - t
 
 

@@ -51,13 +51,13 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
     print(f"load average before: {os.getloadavg()}")
-    h = flown.fly(args.scenario, args.seconds, use_cache=False)
+    h = flown.flown_history(args.scenario, args.seconds, use_cache=False)
     key = h.meta["cache_key"]
     name = cache.path_for(key).name
     print(f"{args.scenario}, {args.seconds:g} s ({h.frames} frames): {len(h.aircraft)} aircraft "
           f"channels; medians of {args.repeats}")
     with tempfile.TemporaryDirectory() as where:
-        for label, encode in (("format 1 (np.savez)", format_1), ("format 2", cache.encode)):
+        for label, encode in (("format 1 (np.savez)", format_1), ("format 2", cache.encode_entry)):
             data = encode(key, h)
             write = timed(args.repeats, lambda: files.write_cache_entry(
                 where, name, encode(key, h)))

@@ -51,7 +51,7 @@ class FrameLoop:
     def __init__(self, scenario: str = SCENARIO, seconds: float = 3600.0):
         self.image = harness.build_image()
         self.addresses, self.words = harness.input_words(scenario, seconds)
-        self.record = np.array([V.address(s, self.image.symbols) for s in V.RECORDED],
+        self.record = np.array([V.symbol_address(s, self.image.symbols) for s in V.RECORDED],
                                dtype=np.int64)
         self.frames = len(self.words)
 
