@@ -152,7 +152,7 @@ def test_headroom_is_the_largest_word_over_full_scale(planted):
     ("bounded", np.tile([2.0, -1.0, 0.5, -2.0], 25), np.arange(100.0)),
 ])
 def test_the_quantisation_rule_names_each_kind(kind, error, word):
-    assert qn.event_kind(error, word, word - error) == kind
+    assert qn.error_kind(error, word, word - error) == kind
 
 
 def test_quantisation_is_the_comparison_s_error_attributed_to_its_lines(planted):

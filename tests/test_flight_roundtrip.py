@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from kss747 import compare, flight_plots, harness, notebook, omct, scenarios
+from kss747 import compare, flight_plots, harness, kinematic_scenarios, notebook, omct
 from kss747 import timing_report as tr
 from kss747.cli import main
 from kss747.errors import MissingExtraError
@@ -106,7 +106,7 @@ def test_flight_and_history_have_a_short_repr():
 
 
 def test_the_reports_have_a_short_repr():
-    c = compare.compare_scenario(scenarios.KINEMATIC["rest"], 1.0)
+    c = compare.compare_scenario(kinematic_scenarios.KINEMATIC["rest"], 1.0)
     assert short(c).startswith("<ScenarioComparison 'rest': 20 frames")
     r = tr.from_flight(harness.fly("rest", 1.0, profile=True), DEFAULT_TIMING)
     assert "MAINMN1" in short(r)
