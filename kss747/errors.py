@@ -100,6 +100,10 @@ class SweepInterrupted(KeyboardInterrupt):
         self.result = result
 
 
+class AircraftError(Kss747Error):
+    """The flight model could not be loaded, trimmed or flown as asked."""
+
+
 class MissingExtraError(Kss747Error, ImportError):
     """An optional dependency a call needs is not installed (``pandas`` for
     ``Flight.to_dataframe``): the message names the extra to install."""

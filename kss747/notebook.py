@@ -144,7 +144,7 @@ def dataframe(columns: Mapping[str, tuple[str, np.ndarray]], meta: Mapping[str, 
     by ``t`` (s); ``attrs["units"]``: name -> unit, ``attrs["meta"]``: ``meta``.
     ``MissingExtraError`` without pandas."""
     try:
-        import pandas as pd
+        import pandas as pd  # deferred: optional extra [pandas]
     except ImportError:
         raise MissingExtraError("Flight.to_dataframe needs pandas: pip install "
                                 "'sigma2-kss747[pandas]' (or pip install pandas)") from None

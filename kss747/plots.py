@@ -24,7 +24,7 @@ from sigma2.text import printable
 
 def new_figure(rows: int, cols: int, figsize: tuple[float, float], **kwargs: Any):
     """(Figure, axes (rows, cols)): a figure of its own, outside pyplot."""
-    from matplotlib.figure import Figure
+    from matplotlib.figure import Figure  # deferred: matplotlib only to draw
     fig = Figure(figsize=figsize)
     return fig, fig.subplots(rows, cols, squeeze=False, **kwargs)
 

@@ -18,8 +18,7 @@ reference models reproduce them). Addresses are never typed here: they come from
 image's symbol table (``address``).
 
 Where the program's arithmetic gives a word another scale than Appendix A states, the entry
-records what the program does and says so in ``note`` (the half-scale roll cue,
-docs/kss-system.md#half-scale-roll).
+records what the program does and says so in ``note`` (docs/kss-system.md#half-scale-roll).
 """
 from __future__ import annotations
 
@@ -28,10 +27,10 @@ from typing import Mapping
 
 import numpy as np
 
-from sigma2 import isa
 from kss747 import checks
 from kss747.errors import Kss747ArgumentTypeError, Kss747Error
 from kss747.frame import FRAME_S
+from sigma2 import isa
 
 G = 9.81
 """m/s^2, the report's g (Appendix A: KXU1 = 1.748 / 10 * 9.81)."""

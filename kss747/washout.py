@@ -41,7 +41,7 @@ G = 9.81
 @dataclass(frozen=True)
 class Choices:
     """The coefficients and rules where the 1975 program departs from the report's equations.
-    The defaults are the report's; ``kss747.compare.program_choices`` gives the program's, so
+    The defaults are the report's; ``kss747.departures.program_choices`` gives the program's, so
     that each departure's effect can be measured alone (docs/DEVIATIONS.md)."""
 
     g_x: float = G                 # (6.3): - g theta_lp in x''_b1 (program: BXDD - BPITCHM)
@@ -165,7 +165,6 @@ def _expand(v: np.ndarray, live: np.ndarray) -> np.ndarray:
 def _live(x, flags, p, c: Choices) -> dict[str, np.ndarray]:
     """The equations over the frames that run (freeze frames removed)."""
     o: dict[str, np.ndarray] = {}
-    dt = FRAME_S
     on, rtg = flags["on_ground"], flags["return_to_ground"]
     fx, fy, fz = x["MFXWB"], x["MFYWB"], x["MFZWB"]
     ca, sa, cb, sb = x["VCSAB"], x["VSNAB"], x["VCSB"], x["VSNB"]

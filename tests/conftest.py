@@ -10,8 +10,8 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from sigma2 import Machine, isa
-from sigma2.machine import DEFAULT_TRANSLATE_AFTER
 from sigma2.isa import register_number
+from sigma2.machine import DEFAULT_TRANSLATE_AFTER
 
 # No hypothesis outcome depends on how fast the machine is: no per-example deadline and no
 # too-slow health check (CI runs on busy machines and quiet ones alike).
@@ -82,14 +82,23 @@ def bench(request, monkeypatch, tmp_path) -> Bench:
 
 
 @pytest.fixture
+def flight_cache(tmp_path, monkeypatch):
+    """A private, not yet existing flight cache directory (``KSS747_CACHE``): the flights of
+    the test are flown afresh and stored there, never in the user's cache."""
+    directory = tmp_path / "kss747"
+    monkeypatch.setenv("KSS747_CACHE", str(directory))
+    return directory
+
+
+@pytest.fixture
 def scenario_csv(tmp_path):
     """``scenario_csv(name)``: writes a valid scenario file ``tmp_path/name`` (the ``rest``
     scenario's required columns, 0.5 s) and returns its path."""
     def write(name: str = "good.csv"):
         import numpy as np
 
-        from kss747 import scenario_files, scenarios
-        history = scenarios.rest(0.5)
+        from kss747 import kinematic_scenarios, scenario_files
+        history = kinematic_scenarios.rest(0.5)
         columns = {k: history.si[k] for k in scenario_files.REQUIRED_COLUMNS}
         np.savetxt(tmp_path / name, np.column_stack(list(columns.values())), delimiter=",",
                    header=",".join(columns), comments="")

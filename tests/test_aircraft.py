@@ -15,7 +15,7 @@ import sys
 import numpy as np
 import pytest
 
-from kss747.aircraft import FLOWN, SECONDS, cache, flown, fly, loading, model, turbulence, variant
+from kss747.aircraft import FLOWN, SECONDS, cache, flown, fly, model, turbulence
 from kss747.aircraft.model import G0, KT, STEPS_PER_FRAME
 from kss747.aircraft.recorder import ALPHA_GATE_FPS, FT
 from kss747.aircraft.sampling import body_from_wind, history, wind_from_body
@@ -34,12 +34,6 @@ def flights():
         raw, meta = flown.fly_raw(name, seconds)
         out[name] = (raw, history(raw.frames(), meta))
     return out
-
-
-@pytest.fixture
-def tmp_cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_path))
-    return tmp_path
 
 
 def changes(flags):
@@ -120,7 +114,7 @@ def test_turn_holds_30_degrees_with_small_sideslip(flights):
 
 def test_touchdown_has_one_ground_change(flights):
     raw, h = flights["touchdown"]
-    a, og = h.aircraft, h.discretes["on_ground"]
+    og = h.discretes["on_ground"]
     assert not og[0] and og[-1]
     (k,) = changes(og)                                      # exactly one change: touchdown
     i = (k + 1) * STEPS_PER_FRAME
@@ -255,7 +249,8 @@ def test_inputs_stay_inside_the_words_and_the_rescale_limits(flights, name):
 
 
 # -- determinism and the cache -----------------------------------------------------------------
-def test_two_flights_are_identical_also_in_a_fresh_process(tmp_cache):
+@pytest.mark.slow
+def test_two_flights_are_identical_also_in_a_fresh_process(flight_cache):
     h1 = fly("turbulence", 10.0, use_cache=False)
     h2 = fly("turbulence", 10.0, use_cache=False)
     assert digest(h1) == digest(h2)
@@ -273,16 +268,16 @@ def test_no_banner_reaches_our_output(capfd):
     assert out == "" and err == ""
 
 
-def test_cache_returns_the_identical_history(tmp_cache, monkeypatch):
+def test_cache_returns_the_identical_history(flight_cache, monkeypatch):
     h1 = fly("roll", 5.0)
-    assert [f.name for f in tmp_cache.iterdir()] == [f"flown-{h1.meta['cache_key']}.npz"]
-    monkeypatch.setattr(flown, "Flight", None)              # a cache hit must not fly
+    assert [f.name for f in flight_cache.iterdir()] == [f"flown-{h1.meta['cache_key']}.npz"]
+    monkeypatch.setattr(flown, "Session", None)              # a cache hit must not fly
     h2 = fly("roll", 5.0)
     assert digest(h1) == digest(h2) and h2.meta == h1.meta
     assert h2.aircraft.keys() == h1.aircraft.keys()
 
 
-def test_cache_is_keyed_by_every_parameter(tmp_cache, monkeypatch):
+def test_cache_is_keyed_by_every_parameter(flight_cache, monkeypatch):
     p = {"severity": 3, "seed": 1, "model": "milspec"}
     k = cache.cache_key("turbulence", 100, p)
     assert k != cache.cache_key("turbulence", 100, {**p, "seed": 2})
@@ -290,22 +285,22 @@ def test_cache_is_keyed_by_every_parameter(tmp_cache, monkeypatch):
     assert k != cache.cache_key("turbulence", 100, {**p, "model": "tustin"})
     assert k != cache.cache_key("turbulence", 101, p)
     assert k != cache.cache_key("roll", 100, p)
-    monkeypatch.setattr(cache.jsbsim, "__version__", "1.3.99")
+    monkeypatch.setattr(cache, "JSBSIM_VERSION", "1.3.99")
     assert k != cache.cache_key("turbulence", 100, p)
     monkeypatch.undo()
     monkeypatch.setattr(cache, "CODE_VERSION", cache.CODE_VERSION + 1)
     assert k != cache.cache_key("turbulence", 100, p)
     monkeypatch.undo()
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_cache))
+    monkeypatch.setenv("KSS747_CACHE", str(flight_cache))
     a = fly("turbulence", 5.0, seed=1)
     b = fly("turbulence", 5.0, seed=2)
-    assert digest(a) != digest(b) and len(list(tmp_cache.glob("flown-*.npz"))) == 2
+    assert digest(a) != digest(b) and len(list(flight_cache.glob("flown-*.npz"))) == 2
     assert digest(fly("turbulence", 5)) == digest(a)        # defaults and 5 == 5.0 s: one key
-    assert len(list(tmp_cache.glob("*.npz"))) == 2
+    assert len(list(flight_cache.glob("*.npz"))) == 2
 
 
 @pytest.mark.parametrize("damage", ["truncate", "garbage", "flip", "other_key"])
-def test_a_damaged_cache_file_is_refused_and_flown_again(tmp_cache, damage):
+def test_a_damaged_cache_file_is_refused_and_flown_again(flight_cache, damage):
     h1 = fly("roll", 5.0)
     key = h1.meta["cache_key"]
     path = cache.path_for(key)

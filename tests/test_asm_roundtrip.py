@@ -1,6 +1,8 @@
 """Round trip: every one of the 65,536 words, disassembled and re-assembled at the same
 address, gives the same word (docs/assembler.md#round-trip). One assembly of one source holding all
 of them."""
+import pytest
+
 from sigma2.asm import assemble_lines
 from sigma2.disasm import disassemble
 
@@ -10,6 +12,7 @@ def address_of(word: int) -> int:
     return (word * 40503 + 12345) & 0xFFFF
 
 
+@pytest.mark.slow
 def test_every_word_round_trips_through_disasm_and_asm():
     lines = ["RT CSECT"]
     for word in range(0x10000):

@@ -20,7 +20,7 @@ from kss747.audit import overflow as ov
 from kss747.audit import quantisation as qn
 from kss747.audit import report
 from kss747.cli import main
-from kss747.sweep.constants import patched_image
+from kss747.dec_constants import patched_image
 from sigma2 import Machine, semantics, tiers
 from sigma2.frames import run_frames
 
@@ -66,7 +66,7 @@ def test_every_counting_engine_counts_the_same_events_per_address(scenario, plan
     np.testing.assert_array_equal(fast.events, reference.events)
     np.testing.assert_array_equal(fast.profile, reference.profile)
     assert fast.events.shape[1] == semantics.N_EVENTS
-    kinds = {ov.classify(image.memory, int(a)) for a in np.flatnonzero(fast.events[:, 0])}
+    kinds = {ov.event_kind(image.memory, int(a)) for a in np.flatnonzero(fast.events[:, 0])}
     assert len(np.flatnonzero(fast.events[:, 0])) >= 20
     if plant:
         assert kinds == set(ov.KINDS)
@@ -80,15 +80,15 @@ def test_the_rule_classifies_the_words_of_the_image():
     lines = ln.program_lines(image)
     by_line = {(line.program, line.line): a for a, line in lines.items()}
     memory = image.memory
-    assert ov.classify(memory, by_line["MAINMN1", 186]) == "low-word"      # ADD MPITCHDL
+    assert ov.event_kind(memory, by_line["MAINMN1", 186]) == "low-word"      # ADD MPITCHDL
     assert ov.carry_taken_at(memory, by_line["MAINMN1", 186]) == by_line["MAINMN1", 190]
-    assert ov.classify(memory, by_line["MAINMN1", 146]) == "compare"       # CP LTCNDT
-    assert ov.classify(memory, by_line["MAINMN1", 200]) == "value"         # RADDC E,A
-    assert ov.classify(memory, by_line["MAINMN1", 175]) == "value"         # RADD E,T
-    assert ov.classify(memory, by_line["MAINMN2", 41]) == "value"          # SALS 1
+    assert ov.event_kind(memory, by_line["MAINMN1", 146]) == "compare"       # CP LTCNDT
+    assert ov.event_kind(memory, by_line["MAINMN1", 200]) == "value"         # RADDC E,A
+    assert ov.event_kind(memory, by_line["MAINMN1", 175]) == "value"         # RADD E,T
+    assert ov.event_kind(memory, by_line["MAINMN2", 41]) == "value"          # SALS 1
     sub_nl = next(a for a, line in lines.items() if line.program == "MOTOUT"
                   and line.mnemonic == "SUB" and line.operand == "NL")
-    assert ov.classify(memory, sub_nl) == "low-word"
+    assert ov.event_kind(memory, sub_nl) == "low-word"
 
 
 @pytest.fixture(scope="module")
@@ -106,7 +106,8 @@ def test_a_planted_constant_overflows_and_the_audit_names_its_line(planted):
     assert shifts and all(o.line.mnemonic == "SALS" for o in shifts)
     assert a.totals["value"] == sum(o.count for o in a.value_overflows) > 0
     assert report.headline(a).startswith("VALUE OVERFLOWS")
-    cols = audit_columns.values(harness.fly("liftoff", 12.0, image=image, profile=True), image)
+    flight = harness.fly("liftoff", 12.0, image=image, profile=True)
+    cols = audit_columns.flight_values(flight, image)
     assert cols["value_overflows"] == a.totals["value"]
     assert cols["first_value_overflow"].startswith(f"{a.value_overflows[0].address:04X} ")
 
@@ -137,7 +138,7 @@ def test_headroom_is_the_largest_word_over_full_scale(planted):
     assert a.headroom["MPITCHM"].pair == "MPITCHL"
     shares = [h.max_fraction for h in a.headroom.values() if h.kind in hr.SCALED]
     assert shares == sorted(shares, reverse=True)
-    worst = hr.worst(a.headroom)                 # the sines and cosines aside (+1 = 7FFF)
+    worst = hr.tightest(a.headroom)                 # the sines and cosines aside (+1 = 7FFF)
     assert not hr.bounded_by_scale(worst.symbol) and hr.bounded_by_scale("CMROLLSM")
     assert worst.max_fraction == max(h.max_fraction for h in a.headroom.values()
                                      if h.kind in hr.SCALED and not hr.bounded_by_scale(h.symbol))
@@ -151,7 +152,7 @@ def test_headroom_is_the_largest_word_over_full_scale(planted):
     ("bounded", np.tile([2.0, -1.0, 0.5, -2.0], 25), np.arange(100.0)),
 ])
 def test_the_quantisation_rule_names_each_kind(kind, error, word):
-    assert qn.classify(error, word, word - error) == kind
+    assert qn.error_kind(error, word, word - error) == kind
 
 
 def test_quantisation_is_the_comparison_s_error_attributed_to_its_lines(planted):

@@ -15,16 +15,22 @@ import math
 import numpy as np
 import pytest
 
-from kss747.aircraft import SECONDS, flown, loading, model, pilots, progress, station, variant
+from kss747.aircraft import (
+    SECONDS,
+    flown,
+    loading,
+    model,
+    pilots,
+    plans,
+    progress,
+    station,
+    variant,
+)
 from kss747.aircraft.model import G0
 from kss747.aircraft.pilots import LOOPS
-from kss747.scenarios import CENTROID_X
+from kss747.kinematics import CENTROID_X
 
-
-@pytest.fixture(autouse=True)
-def tmp_cache(tmp_path, monkeypatch):
-    monkeypatch.setenv("KSS747_CACHE", str(tmp_path))
-    return tmp_path
+pytestmark = pytest.mark.usefixtures("flight_cache")     # every flight flown afresh
 
 
 @pytest.fixture(scope="module")
@@ -171,7 +177,7 @@ def test_each_scenario_computes_the_senses_its_channels_read():
     expected = {"takeoff": {"t", "h", "v"}, "roll": {"t"}, "turn": set(pilots.SENSES),
                 "touchdown": set(pilots.SENSES), "turbulence": {"h", "hdot"}}
     for name, senses in expected.items():
-        plan = flown._plan(name, {})
+        plan = plans.plan_of(name, {})
         switches = {f"kss/use/{loop}" for loop in plan.loops}
         switches |= {f"kss/scn/{plan.script}"} if plan.script else set()
         assert pilots.senses(switches) == senses, name

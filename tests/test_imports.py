@@ -4,6 +4,9 @@ level or inside a function, is an edge; the graph must have no cycle."""
 from __future__ import annotations
 
 import ast
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -111,3 +114,73 @@ def test_no_import_cycles():
     graph = {name: imported_modules(name, path, modules) for name, path in modules.items()}
     cycles = find_cycles(graph)
     assert not cycles, "import cycles: " + "; ".join(" -> ".join(c) for c in cycles)
+
+
+def test_jsbsim_is_imported_only_to_fly_a_flown_scenario():
+    """``import kss747.harness`` and a kinematic flight leave JSBSim out (the
+    catalog names the flown scenarios without it); flying a flown scenario brings it in. The
+    flight cache keys on the jsbsim version read without importing it."""
+    script = ("import sys\nfrom kss747 import cli, harness\nharness.fly('aileron-step', 1)\n"
+              "print('jsbsim' in sys.modules)\n"
+              "from kss747.aircraft import cache\nimport jsbsim\n"
+              "print(cache.JSBSIM_VERSION == jsbsim.__version__)\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=600, check=True)
+    assert done.stdout.split() == ["False", "True"], done.stderr
+
+
+DEFERRED = {"kss747.cli": "Ctrl-C is handled while the command's modules import (__main__)",
+            "kss747.aircraft.flown": "JSBSim", "kss747.aircraft": "JSBSim (named: flown)",
+            "sigma2.tiers": "numba", "sigma2": "numba (``from sigma2 import tiers``)",
+            "dask.distributed": "optional extra [dask]", "distributed.comm": "[dask]",
+            "pyarrow": "optional extra [parquet]", "pyarrow.parquet": "[parquet]",
+            "matplotlib": "matplotlib", "matplotlib.pyplot": "matplotlib",
+            "matplotlib.backend_bases": "matplotlib", "matplotlib.text": "matplotlib",
+            "matplotlib.transforms": "matplotlib", "matplotlib.figure": "matplotlib",
+            "pandas": "optional extra [pandas]"}
+"""The modules a function may import (docs/how-to-change.md#habits: imports at the top, except
+a heavy optional dependency deferred on purpose), and why."""
+
+
+def inner_imports(path: Path) -> list[tuple[int, str, str]]:
+    """(line, module, the line's text) of every import inside a function of ``path``."""
+    lines = path.read_text(encoding="utf-8").splitlines()
+    found = []
+    for fn in ast.walk(ast.parse("\n".join(lines), str(path))):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom):
+                    found.append((node.lineno, node.module or "", lines[node.lineno - 1]))
+                elif isinstance(node, ast.Import):
+                    found.extend((node.lineno, a.name, lines[node.lineno - 1])
+                                 for a in node.names)
+    return found
+
+
+def test_imports_inside_functions_are_commented_deferrals():
+    """Every import inside a function imports a ``DEFERRED`` module (a heavy optional
+    dependency, or the project module that brings one) and says why in a comment on its line
+    (``kss747/plots.py``, whose docstring says matplotlib is imported only when a figure is
+    drawn, excepted from the per-line comment)."""
+    bad = [f"{path.relative_to(ROOT)}:{line}: {text.strip()}"
+           for path in module_files().values() for line, module, text in inner_imports(path)
+           if module not in DEFERRED or ("#" not in text and not path.name == "plots.py")]
+    assert not bad, bad
+
+
+def test_no_test_module_imports_another():
+    """docs/how-to-change.md#habits: what several test modules share is a fixture of
+    ``tests/conftest.py`` or a module of ``tests/helpers`` (or a helper module such as
+    ``tests/interrupting.py``), never another test module."""
+    tests = {p.stem for p in (ROOT / "tests").glob("test_*.py")}
+    bad = []
+    for path in sorted((ROOT / "tests").rglob("*.py")):
+        text = path.read_text(encoding="utf-8")
+        for node in ast.walk(ast.parse(text, str(path))):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            bad += [f"{path.relative_to(ROOT)}:{node.lineno}: {n}" for n in names
+                    if n.split(".")[0] in tests]
+        bad += [f"{path.relative_to(ROOT)}: {m}" for m in re.findall(r"^import (test_\w+)", text,
+                                                                   re.M) if m in tests]
+    assert not bad, bad

@@ -74,7 +74,7 @@ def _largest_angle(test: omct.Test, result: omct.Result) -> np.ndarray:
 @pytest.mark.parametrize("scale", [0.1, 1.0])
 def test_measured_as_written_omct_is_the_analytic_prediction(scale):
     """The as-written model is linear between its limits: its measured OMCT (the motions
-    flown through scenarios.derive_frames, the cab's cues fitted) equals the python-control
+    flown through kinematics.derive_frames, the cab's cues fitted) equals the python-control
     prediction from the report's transfer functions and Table 2 (kss747.omct_analytic, 20 Hz
     rectangular integration) for all ten tests at the twelve frequencies.
 

@@ -15,9 +15,9 @@ from click.testing import CliRunner
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kss747 import catalog, harness, scenario_params
+from kss747 import catalog, harness, kinematic_scenarios, scenario_params
 from kss747.aircraft import FLOWN, turbulence
-from kss747.aircraft.flown import SEED, SEVERITY, TURBULENCE_PARAMETERS
+from kss747.aircraft.plans import SEED, SEVERITY, TURBULENCE_PARAMETERS
 from kss747.cli import main
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError, ParameterError
 
@@ -113,8 +113,8 @@ def test_compare_param_flies_and_names_the_configured_flight():
 
 # ------------------------------------------------------------------ refusals
 def scenario_file(tmp_path) -> str:
-    from kss747 import scenario_files, scenarios
-    h = scenarios.rest(1.0)
+    from kss747 import scenario_files
+    h = kinematic_scenarios.rest(1.0)
     names = list(scenario_files.REQUIRED_COLUMNS)
     path = tmp_path / "rest.csv"
     path.write_text(",".join(names) + "\n" + "".join(
@@ -144,13 +144,6 @@ REFUSED = [
     (["model=dryden"], "turbulence model must be one of milspec, tustin, not 'dryden'"),
     (["seed=1", "seed=2"], "turbulence seed given twice"),
 ]
-
-
-@pytest.fixture
-def flight_cache(tmp_path, monkeypatch):
-    where = tmp_path / "flights"
-    monkeypatch.setenv("KSS747_CACHE", str(where))
-    return where
 
 
 @pytest.mark.parametrize("command", ["fly", "timing", "compare"])

@@ -65,7 +65,7 @@ def of_flight(flight: harness.Flight, image: harness.KssImage | None = None) -> 
     found = ov.overflows(flight.events, image.memory, lines)
     return Audit(flight.scenario, flight.frames, flight.interpreter,
                  hr.headroom({**inputs, **flight.words}), tuple(found),
-                 qn.quantisation(flight.scenario, inputs, flight.words, image, lines),
+                 qn.by_variable(flight.scenario, inputs, flight.words, image, lines),
                  ov.totals(found), scenario_params.recorded(flight.meta))
 
 

@@ -2,9 +2,9 @@
 overflows of one profiled flight, so that a sweep over a Table 2 constant shows where the
 program starts to overflow.
 
-- ``worst_headroom``: the largest |word| / 32768 of any scaled word (``headroom.worst``: the
+- ``worst_headroom``: the largest |word| / 32768 of any scaled word (``headroom.tightest``: the
   sines and cosines aside), ``worst_headroom_symbol`` its variable;
-- ``value_overflows``: the OV events of kind ``value`` (``overflow.classify``), all addresses;
+- ``value_overflows``: the OV events of kind ``value`` (``overflow.event_kind``), all addresses;
 - ``first_value_overflow``: the address of the most frequent one and its listing line
   (``ADDR PROGRAM line N``), or "".
 """
@@ -22,10 +22,10 @@ TEXT = frozenset({"worst_headroom_symbol", "first_value_overflow"})
 INT = frozenset({"value_overflows"})
 
 
-def values(flight, image) -> dict[str, Any]:
+def flight_values(flight, image) -> dict[str, Any]:
     """The columns of a flight flown with ``profile=True`` on ``image``."""
     rooms = hr.headroom({**compare.words_by_symbol(flight.input_words[1]), **flight.words})
-    worst = hr.worst(rooms)
+    worst = hr.tightest(rooms)
     found = [o for o in ov.overflows(flight.events, image.memory, ln.program_lines(image))
              if o.kind == "value"]
     first = ""

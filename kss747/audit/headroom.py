@@ -78,7 +78,7 @@ def bounded_by_scale(symbol: str) -> bool:
     return v.kind == "fraction" and v.unit == "1" and v.scale == 1.0
 
 
-def worst(rooms: Mapping[str, Headroom]) -> Headroom | None:
+def tightest(rooms: Mapping[str, Headroom]) -> Headroom | None:
     """The scaled word closest to full scale (sines and cosines aside), or None."""
     scaled = [h for h in rooms.values() if h.kind in SCALED and not bounded_by_scale(h.symbol)]
     return max(scaled, key=lambda h: h.max_fraction) if scaled else None

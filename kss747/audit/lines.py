@@ -26,7 +26,7 @@ class ListingError(Kss747Error):
 
 
 @dataclass(frozen=True)
-class Line:
+class ListingLine:
     """One statement of a program, where its word lies: ``program`` (its CSECT), ``file`` (the
     source's name), ``file_line`` (1-based line of the file), ``card`` (the 1975 line number
     of columns 73-80, None on our own lines), ``text`` (the statement, columns 1-72, trimmed),
@@ -64,8 +64,8 @@ def assemblies(sources, sections: Mapping[str, tuple[int, int]]) -> dict[str, ob
     return out
 
 
-def program_lines(image) -> dict[int, Line]:
-    """Linked address -> ``Line`` of every word the image's programs assembled (``image``: a
+def program_lines(image) -> dict[int, ListingLine]:
+    """Linked address -> ``ListingLine`` of every word the image's programs assembled (``image``: a
     ``harness.KssImage``)."""
     out = {}
     for name, assembly in assemblies(image.sources, image.sections).items():
@@ -76,7 +76,7 @@ def program_lines(image) -> dict[int, Line]:
                 if word.section != name and assembly.sections[word.section].kind == CSECT:
                     continue
                 address = (base + word.loc) & isa.WORD_MASK
-                out[address] = Line(name, file, stmt.number, stmt.seq, stmt.text.rstrip(),
+                out[address] = ListingLine(name, file, stmt.number, stmt.seq, stmt.text.rstrip(),
                                     stmt.line.op, stmt.line.operand.text)
     return out
 

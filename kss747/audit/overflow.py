@@ -3,7 +3,7 @@
 A profiled flight counts, per address, the instructions whose own result set OV and the shifts
 that lost significant bits (``sigma2.semantics.EVENTS``: every engine that counts, counts by
 that one statement). Each address that set OV at least once is one ``Overflow``, at its listing
-line (``lines.program_lines``) and of one ``kind`` (``classify``):
+line (``lines.program_lines``) and of one ``kind`` (``event_kind``):
 
 - ``compare``: a CP. Its OV is the comparison result A < EW, not an overflow;
 - ``low-word``: an ADD, SUB or COPY add on the low word of a double-precision (32-bit) sum
@@ -27,7 +27,7 @@ from sigma2.disasm import disassemble
 KINDS = ("value", "low-word", "compare")
 """The kinds, headline first."""
 CARRY_REACH = 8
-"""Instructions after an add that ``classify`` follows to the one that takes its carry."""
+"""Instructions after an add that ``event_kind`` follows to the one that takes its carry."""
 OVERFLOW, SHIFT_LOSS = (semantics.EVENTS.index(n) for n in ("overflow", "shift_loss"))
 """Columns of ``Machine.events``."""
 
@@ -66,7 +66,7 @@ def carry_taken_at(memory: np.ndarray, address: int) -> int | None:
     return None
 
 
-def classify(memory: np.ndarray, address: int) -> str:
+def event_kind(memory: np.ndarray, address: int) -> str:
     """The kind (``KINDS``, the module docstring's rule) of an OV set by the word at
     ``address`` of ``memory`` (the image the flight ran)."""
     word = int(memory[address])
@@ -91,7 +91,7 @@ class Overflow:
     shift_losses: int
     kind: str
     instruction: str
-    line: object | None      # lines.Line
+    line: object | None      # lines.ListingLine
     carry_into: int | None = None
 
     def as_json(self) -> dict:
@@ -107,11 +107,12 @@ class Overflow:
 
 def overflows(events: np.ndarray, memory: np.ndarray, lines) -> list[Overflow]:
     """Every address of a profile's ``events`` (``Machine.events``) that set OV, value
-    overflows first, then by count; ``memory``: the image flown, ``lines``: address -> Line."""
+    overflows first, then by count; ``memory``: the image flown, ``lines``: address ->
+    ``ListingLine``."""
     found = []
     for address in np.flatnonzero(events[:, OVERFLOW]):
         address = int(address)
-        kind = classify(memory, address)
+        kind = event_kind(memory, address)
         into = carry_taken_at(memory, address) if kind == "low-word" else None
         found.append(Overflow(address, int(events[address, OVERFLOW]),
                               int(events[address, SHIFT_LOSS]), kind,

@@ -4,7 +4,7 @@ The as-programmed model (``kss747.reference``: the program's own arithmetic in f
 no word lengths) is flown on the flight's input words (``compare.compare_words``); the error
 of each variable is emulator - model in LSB of its word (a low word: of its pair, in LSB of the
 high word, as ``kss747 compare`` gives it) and in SI. Its growth over the flight is named by one
-rule (``classify``), on the first and last quarter of the flight (``head``, ``tail``):
+rule (``error_kind``), on the first and last quarter of the flight (``head``, ``tail``):
 
 - ``rounding``: |error| stays under 1 LSB: no more than the word's own step;
 - ``deadband``: in the tail the word does not move while it stays at least 1 LSB from the
@@ -44,7 +44,7 @@ TRUNCATING = ("MUL", "DIV", "SARS", "SARD")
 class Quantisation:
     """One variable's error: ``max_lsb``, ``rms_lsb`` (LSB of its word), ``max_si`` (``unit``),
     ``frame`` of the largest, ``kind`` (``KINDS``), and the listing lines it is attributed to
-    (``lines.Line``)."""
+    (``lines.ListingLine``)."""
 
     symbol: str
     max_lsb: float
@@ -70,7 +70,7 @@ def _turns(x: np.ndarray) -> int:
     return int(np.sum(steps[1:] != steps[:-1]))
 
 
-def classify(error: np.ndarray, word: np.ndarray, model: np.ndarray) -> str:
+def error_kind(error: np.ndarray, word: np.ndarray, model: np.ndarray) -> str:
     """The kind of an error series (the module docstring's rule): ``error`` = ``word`` -
     ``model``, all in LSB per frame."""
     a = np.abs(error)
@@ -91,7 +91,7 @@ def classify(error: np.ndarray, word: np.ndarray, model: np.ndarray) -> str:
 
 def attribution(lines: Mapping[int, object]) -> dict[str, tuple]:
     """symbol -> the listing lines its error is attributed to (module docstring), for every
-    symbol some STA stores by name; ``lines``: address -> ``lines.Line``."""
+    symbol some STA stores by name; ``lines``: address -> ``lines.ListingLine``."""
     out: dict[str, list] = {}
     chain: list = []
     for address in sorted(lines):
@@ -121,7 +121,7 @@ def _series(c, symbol: str) -> tuple[np.ndarray, np.ndarray]:
     return c.emulator[symbol].astype(float), c.programmed.lsb(symbol)
 
 
-def quantisation(name: str, input_words: Mapping[str, np.ndarray],
+def by_variable(name: str, input_words: Mapping[str, np.ndarray],
                  recorded: Mapping[str, np.ndarray], image, lines) -> dict[str, Quantisation]:
     """Every variable of the as-programmed model: its ``Quantisation`` on a flight's input
     words and recorded words (symbol -> uint16 per frame), largest error first."""
@@ -134,6 +134,6 @@ def quantisation(name: str, input_words: Mapping[str, np.ndarray],
         error = word - model
         k = int(np.argmax(np.abs(error))) if len(error) else 0
         out.append(Quantisation(symbol, row.max_lsb, row.rms_lsb, row.max_si, row.unit, k,
-                                classify(error, word, model), attributed.get(symbol, ())))
+                                error_kind(error, word, model), attributed.get(symbol, ())))
     out.sort(key=lambda q: (-q.max_lsb, q.symbol))
     return {q.symbol: q for q in out}

@@ -95,7 +95,7 @@ def text(a: Audit) -> str:
             f"{a.frames * FRAME_S:g} s (profiled on the {a.interpreter} interpreter)")]
     if a.params:
         head.append(f"parameters      : {scenario_params.assigned(a.params)}")
-    worst = hr.worst(a.headroom)
+    worst = hr.tightest(a.headroom)
     head.append(headline(a))
     if worst is not None:
         head.append(f"closest to full : {worst.symbol} {worst.max_fraction:.2%} of full scale "
@@ -121,7 +121,7 @@ def _note(a: Audit, lines) -> Callable[[int], str]:
     return note
 
 
-def listing(a: Audit, image) -> str:
+def annotated_listing(a: Audit, image) -> str:
     """The listings of the image's programs (MAINMN1, MAINMN2, LOOKY, EXEC, MOTOUT), each row
     that holds a word annotated with the times its address set OV, the kind, and for an STA
     of a variable that word's largest share of full scale over the flight."""

@@ -11,8 +11,8 @@ from kss747.cli.common import (
     configured,
     echo_for,
     flies_a_scenario,
+    note_written,
     outputs,
-    written,
 )
 from kss747.frame import FRAME_S
 from kss747.scenarios import MAX_SECONDS, check_seconds
@@ -40,8 +40,8 @@ def audit_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
     with outputs({"--listing": listing_path}, catalog.scenario_files([scenario])) as files:
         result = audit.audit(chosen, seconds)
         if listing_path:
-            files.write(listing_path, report.listing(result, harness.build_image()))
+            files.write(listing_path, report.annotated_listing(result, harness.build_image()))
         echo_for(files)(json.dumps(report.as_json(result, seconds), indent=1) if as_json
                         else report.text(result))
         files.commit()
-    written(listing_path, what="annotated listing written to")
+    note_written(listing_path, what="annotated listing written to")

@@ -79,7 +79,7 @@ def echo_for(out: OutputSet):
     return say
 
 
-def written(*paths: str | None, what: str = "saved") -> None:
+def note_written(*paths: str | None, what: str = "saved") -> None:
     """After the commit, a note on stderr for each output file put in place."""
     for path in paths:
         if path:
@@ -97,6 +97,7 @@ def flies_a_scenario(command):
     ``--param``, the click context, one-line errors (``fails_cleanly``) and the aircraft's
     progress bar (``shows_aircraft_progress``), applied in that order."""
     return PARAM(click.pass_context(fails_cleanly(shows_aircraft_progress(command))))
+
 
 WINDOW = click.option("--window", "span", type=Span(0.0, MAX_SECONDS, "s"), default=None,
                       metavar="T0:T1", help="Draw the plot from T0 to T1 s of the flight "

@@ -6,15 +6,16 @@ from pathlib import Path
 
 import click
 
-from kss747 import catalog, compare
+from kss747 import catalog, compare, compare_report
+from kss747 import departures as program_departures
 from kss747.cli.common import (
     WINDOW,
     configured,
     echo_for,
     flies_a_scenario,
+    note_written,
     outputs,
     window,
-    written,
 )
 from kss747.frame import FRAME_S
 from kss747.scenarios import MAX_SECONDS, check_seconds
@@ -51,7 +52,8 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
         if as_json or plot_dir:
             raise click.UsageError("--departures prints a Markdown table; it takes neither "
                                    "--json nor --plot")
-        click.echo(compare.departures_markdown(compare.departures(scenarios, seconds)))
+        effects = program_departures.departures(scenarios, seconds)
+        click.echo(program_departures.departures_markdown(effects))
         return
     paths = {}
     if plot_dir:
@@ -68,17 +70,17 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                        f"({'within its bounds' if results[s.name].ok else 'NOT within'})",
                        err=True)
         for name, path in paths.items():
-            compare.plot(results[name], path, write=files.write, window=span)
+            compare_report.plot(results[name], path, write=files.write, window=span)
         say = echo_for(files)
         if as_json:
-            say(json.dumps(compare.as_json(results), indent=1))
+            say(json.dumps(compare_report.as_json(results), indent=1))
         else:
-            say("\n\n".join(compare.table(c) for c in results.values()))
+            say("\n\n".join(compare_report.table(c) for c in results.values()))
             bad = [n for n, c in results.items() if not c.ok]
             say(f"\n{len(results)} scenario(s), {sum(len(c.t) for c in results.values())} "
                 f"frames: " + (f"NOT within the bounds: {', '.join(bad)}" if bad else
                                "every output and state within its derived bound"))
         files.commit()
-    written(*paths.values(), what="plot written to")
+    note_written(*paths.values(), what="plot written to")
     if not all(c.ok for c in results.values()):
         raise SystemExit(1)

@@ -28,8 +28,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from kss747.aircraft import SECONDS, flown
-from kss747.aircraft.model import DT, Flight
+from kss747.aircraft import SECONDS, flown, plans
+from kss747.aircraft.model import DT, Session
 
 HERE = Path(__file__).resolve().parents[2]
 CHILD = """import os, sys, tempfile, time
@@ -61,8 +61,8 @@ def flown_in(tree: Path, name: str, seconds: float) -> tuple[float, float]:
 
 def jsbsim_alone(name: str, seconds: float) -> float:
     t = time.perf_counter()
-    plan = flown._plan(name, {})
-    flight = Flight(plan.seed)
+    plan = plans.plan_of(name, {})
+    flight = Session(plan.seed)
     flight.start(plan.trim, plan.load, plan.settings)
     run = flight.fdm.run
     for _ in range(int(round(seconds / DT))):

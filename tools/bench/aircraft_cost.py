@@ -43,10 +43,10 @@ def _start(mode: str, name: str):
     """The JSBSim session of ``mode`` for scenario ``name``, ready to step."""
     import jsbsim
 
-    from kss747.aircraft import flown, pilots
-    from kss747.aircraft.model import DT, Flight, _quiet
+    from kss747.aircraft import pilots, plans
+    from kss747.aircraft.model import DT, Session, _quiet
 
-    plan = flown._plan(name, {})
+    plan = plans.plan_of(name, {})
     if mode == "stock":
         with _quiet():
             fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
@@ -61,7 +61,7 @@ def _start(mode: str, name: str):
             with _quiet():
                 fdm.do_trim(plan.trim.mode)
         return fdm, None
-    flight = Flight(plan.seed)
+    flight = Session(plan.seed)
     s0 = flight.start(plan.trim, plan.load, {} if mode == "calm" else plan.settings)
     if mode in ("engaged", "flown"):
         pilots.engage(flight.fdm, s0, plan.script, plan.loops)

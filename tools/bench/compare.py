@@ -15,14 +15,14 @@ import argparse
 import statistics
 import time
 
-from kss747 import catalog, compare, harness, washout
+from kss747 import catalog, compare, compare_report, dec_constants, harness, washout
 from kss747 import reference as ref
 
 
 def parts(name: str, seconds: float) -> dict[str, float]:
     """Seconds spent in each stage of one scenario's comparison."""
     image = harness.build_image()
-    k = ref.program_constants(image.memory, image.symbols)
+    k = dec_constants.program_constants(image.memory, image.symbols)
     out, t = {}, time.perf_counter()
     flight = harness.fly(catalog.get(name), seconds)
     words = compare.words_by_symbol(flight.input_words[1])
@@ -39,7 +39,7 @@ def parts(name: str, seconds: float) -> dict[str, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--seconds", type=float, default=compare.DEFAULT_SECONDS)
+    ap.add_argument("--seconds", type=float, default=compare_report.DEFAULT_SECONDS)
     args = ap.parse_args()
     start = time.perf_counter()
     compare.compare_scenario(catalog.get("aileron-step"), args.seconds)
@@ -51,7 +51,7 @@ def main() -> None:
     totals = []
     for _ in range(args.repeats):
         start = time.perf_counter()
-        compare.compare_all(catalog.names(), args.seconds)
+        compare_report.compare_all(catalog.names(), args.seconds)
         totals.append(time.perf_counter() - start)
     print(f"all {len(catalog.names())} scenarios x {args.seconds:g} s: median "
           f"{statistics.median(totals):.2f} s (of {args.repeats})")

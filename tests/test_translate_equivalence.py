@@ -16,13 +16,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sigma2 import Machine, blocks, codegen, fast, jit, kernels, state, translate
-from sigma2 import isa
+from helpers.frames import CODE, DATA, fly, page0
+from helpers.translated import machine_with
+from sigma2 import Machine, blocks, codegen, fast, isa, jit, kernels, state, translate
 from sigma2 import job as layout
 from sigma2.errors import CacheWarning, Sigma2Error
 from sigma2.frames import run_frames
-from test_translate import machine_with
-from test_frames import CODE, DATA, fly, page0
 
 
 @pytest.fixture(autouse=True)
@@ -172,7 +171,7 @@ FLIGHT = f"""
 import numpy as np
 from sigma2 import isa
 from sigma2.frames import run_frames
-from test_frames import machine_with
+from helpers.frames import machine_with
 m = machine_with({CACHED}, [], 0)
 run = run_frames(m, {CODE}, {CODE + len(CACHED)}, [{DATA}], np.arange(9).reshape(9, 1) * 4099,
                  [{DATA + 2}, {DATA + 3}], fast=True)
@@ -251,6 +250,7 @@ def test_no_home_directory_means_no_disk_cache(tmp_path, monkeypatch):
     assert cached_flight() == cached_flight(fast_path=False)
 
 
+@pytest.mark.slow
 def test_two_processes_compile_one_code_at_once(tmp_path):
     """Two processes translating the same new code into one cache directory at the same
     time: both fly it as this process's reference does, and the directory ends with one
