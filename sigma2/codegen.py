@@ -29,8 +29,8 @@ source the interpreters run), with its word, its static address and P_instr + 1 
 and its operand address through the library's ``alu.direct_base`` / ``alu.post_index``. LLVM
 inlines them and folds the constants; what this module writes is the block structure: operand
 loads and stores, the checks that keep blocks exact, the counts, the transfers.
-``tests/test_codegen.py`` holds every handler, as emitted here, to ``semantics.execute`` and
-``alu.py`` (exhaustively where the operands allow), and ``tests/test_translate.py`` whole
+``tests/sigma2/test_codegen.py`` holds every handler, as emitted here, to ``semantics.execute`` and
+``alu.py`` (exhaustively where the operands allow), and ``tests/sigma2/test_translate.py`` whole
 programs to both interpreters.
 """
 from __future__ import annotations

@@ -3,7 +3,7 @@
 A machine runs in the compiled interpreter (``fast.run``) until it has executed
 ``m.translate_after`` instructions (its tier policy: ``Machine(translate_after=...)``, by default
 ``machine.DEFAULT_TRANSLATE_AFTER``), then in translated code (``translate.run``). Both tiers
-leave the machine exactly alike (``tests/test_translate.py``), so the choice is one of speed
+leave the machine exactly alike (``tests/sigma2/test_translate.py``), so the choice is one of speed
 only: a short run would spend more on translating (milliseconds with the code's object file on
 disk, about a second to compile the KSS code the first time) than it saves, a long one gains
 about 8x. The count is the machine's own (``Counter.INSTRUCTIONS``: a flight flown in chunks,

@@ -15,7 +15,7 @@ allows (a private directory, regular files of bounded size); it keeps at most
 loop takes) calls those functions for runs of blocks and
 interprets everything else.
 
-Exactness (``tests/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
+Exactness (``tests/sigma2/test_translate.py`` holds it to ``cpu.py`` and ``fast.py``):
 - a block runs only while each of its words still holds what it was translated from
   (``valid``): all are rechecked on entry to the compiled call (Python may have changed
   memory) and after an interpreted store; a translated store into a block's word, or a frame's

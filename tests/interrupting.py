@@ -1,7 +1,7 @@
 """Sending Ctrl-C to a child process, as a terminal does, without racing it: the child says
 "running" (or another line) from inside its run and waits; only then does the parent send
 SIGINT to the child's process group. Timeouts are hang guards only. Used by the kss747
-interrupt tests (tests/test_kss747_sigint.py, tests/test_sweep_dask.py)."""
+interrupt tests (tests/kss747/cli/test_kss747_sigint.py, tests/kss747/sweep/test_sweep_dask.py)."""
 from __future__ import annotations
 
 import os

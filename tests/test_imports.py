@@ -172,7 +172,7 @@ def test_no_test_module_imports_another():
     """docs/how-to-change.md#habits: what several test modules share is a fixture of
     ``tests/conftest.py`` or a module of ``tests/helpers`` (or a helper module such as
     ``tests/interrupting.py``), never another test module."""
-    tests = {p.stem for p in (ROOT / "tests").glob("test_*.py")}
+    tests = {p.stem for p in (ROOT / "tests").rglob("test_*.py")}
     bad = []
     for path in sorted((ROOT / "tests").rglob("*.py")):
         text = path.read_text(encoding="utf-8")
