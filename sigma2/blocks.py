@@ -9,9 +9,12 @@ blocks. A block is a run of consecutive addresses that:
   first word of an address range, the word after an instruction the compiled loop hands back);
 - lies in one address range (``slot_of``), so that its counts go to one range;
 - ends at a jump, a branch or a ``COPY`` into P, or after ``MAX_WORDS`` words;
-- holds no instruction the compiled loop hands back to Python (``predecode.H_ESCAPE``), and no
-  word of ``volatile`` (rewritten under an earlier translation: self-modifying code, which
-  runs interpreted rather than be compiled anew each time it changes).
+- holds no instruction the compiled loop hands back to Python (``predecode.H_ESCAPE``), no
+  word that a reachable store writes at a static address (``written``: a variable kept among
+  the code, as the 1975 programs keep theirs after their returns, whose value decodes as some
+  instruction and would otherwise be compiled, found changed and compiled again, frame after
+  frame), and no word of ``volatile`` (rewritten under an earlier translation: self-modifying
+  code, which runs interpreted rather than be compiled anew each time it changes).
 
 Everything here is decided by each word's ``predecode.entry``, the interpreter's own, so blocks
 and the interpreter always agree on what a word is. Discovery only decides what is worth compiling:
@@ -68,6 +71,13 @@ def static_target(d: Fields) -> int | None:
     return None
 
 
+def written(reach: dict[int, Fields]) -> frozenset[int]:
+    """The addresses that the stores among ``reach`` (STA, IM) write at a static address
+    (``predecode.AM_STATIC``: page zero or P-relative, without I and X)."""
+    return frozenset(d.field for d in reach.values()
+                     if d.stores and d.amode == predecode.AM_STATIC)
+
+
 def _targets(code: Code, q: int, d: Fields) -> tuple[int, ...]:
     """Where the code may go on after the transfer at ``q``: a branch's or static jump's
     target, the word a jump through a static pointer finds there now (a guess: a computed jump
@@ -111,6 +121,8 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray,
             if q + 1 < MEMORY and slot_of[q + 1] != slot_of[q]:
                 leaders.add(q + 1)
             q += 1
+    left_out = volatile | written(reach)
+    leaders.update(q + 1 for q in left_out if q in reach)
     blocks: list[list[int]] = []
     block: list[int] = []
     for q in sorted(reach):
@@ -118,7 +130,7 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray,
         if block and (q in leaders or q != block[-1] + 1 or len(block) == MAX_WORDS):
             blocks.append(block)
             block = []
-        if d.handler == H_ESCAPE or q in volatile:
+        if d.handler == H_ESCAPE or q in left_out:
             continue
         block.append(q)
         if transfers(d):

@@ -237,9 +237,12 @@ _LAST: OrderedDict[tuple[int, int, int], tuple[Translation, frozenset[int], int]
     OrderedDict()
 """Per (start, until, ranges): the last translation, the words left out of translations
 (``volatile``) and the machine's instruction count when the translation was taken."""
-SHORT_LIVED = 2_000_000
-"""Instructions: a translation whose words change sooner (self-modifying code) did not pay
-for its compile; those words are left to the interpreter from then on."""
+SHORT_LIVED = 2 * fast.SLICE
+"""Instructions: a translation whose words change sooner (self-modifying code, or a variable
+among the code that no static store names) did not pay for its compile (about a second, the
+time the interpreter takes for tens of millions of instructions); those words are left to the
+interpreter from then on. Two slices: a long flight finds a change at its next call, one slice
+later."""
 
 
 def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,

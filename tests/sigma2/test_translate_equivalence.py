@@ -392,23 +392,30 @@ def test_adversarial_flights_agree_with_the_reference(seed, slice_size, after):
     assert ours == adversarial_flight(seed, "reference")
 
 
-def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch):
+@pytest.mark.parametrize("indirect", [False, True])
+def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch, indirect):
     """A frame program that rewrites one of its own instructions every frame (IM walks the
     address of an LDA, docs/isa.md#fetch-from-memory) and calls a handler every frame (each call
     goes back to Python, and the next compiled call looked for a translation whose words all hold):
-    every frame compiled a new translation (100 frames: 100 compiles, 9 s). The rewritten word is
-    left to the interpreter after the first miss: two translations, and the flight is the
-    reference's."""
+    every frame compiled a new translation (100 frames: 100 compiles, 9 s). An IM at a static
+    address (P-relative) names the word it rewrites: that word is left out of the first
+    translation (``blocks.written``), one translation. Through a pointer it is found rewritten
+    after the first miss and left to the interpreter from then on: two translations. The flight
+    is the reference's either way."""
     translations = made(monkeypatch)
+    rewrite = (isa.memory_word(isa.OP_IM, DATA + 12, indirect=True) if indirect else
+               isa.memory_word(isa.OP_IM, -3, relative=True))
     program = [isa.direct_word("WD", 0x42), page0(isa.OP_LDA, DATA),
                page0(isa.OP_ADD, DATA + 8), page0(isa.OP_STA, DATA + 9),
-               isa.memory_word(isa.OP_IM, -3, relative=True), isa.branch_word("BAN", 2),
+               rewrite, isa.branch_word("BAN", 2),
                page0(isa.OP_SUB, DATA + 10), page0(isa.OP_STA, DATA + 11)]
     outcome = agreed(program, [DATA + 8], np.arange(12).reshape(12, 1) * 0x1357,
-                     [DATA + 9, DATA + 11], ranges={"r": (CODE + 2, CODE + 5)})
-    assert outcome[0] is None and len(translations) == 2
-    ((_, volatile, _),) = translate._LAST.values()
-    assert volatile == {CODE + 1}
+                     [DATA + 9, DATA + 11], ranges={"r": (CODE + 2, CODE + 5)},
+                     setup=lambda m: m.load_words(DATA + 12, [CODE + 1]))
+    assert outcome[0] is None and len(translations) == (2 if indirect else 1)
+    ((tr, volatile, _),) = translate._LAST.values()
+    assert volatile == ({CODE + 1} if indirect else frozenset())
+    assert CODE + 1 not in tr.addresses.tolist()
 
 
 def test_a_program_replaced_after_a_long_flight_is_translated_whole(monkeypatch):
