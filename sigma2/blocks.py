@@ -10,7 +10,7 @@ blocks. A block is a run of consecutive addresses that:
 - lies in one address range (``slot_of``), so that its counts go to one range;
 - ends at a jump, a branch or a ``COPY`` into P, or after ``MAX_WORDS`` words;
 - holds no instruction the compiled loop hands back to Python (``predecode.H_ESCAPE``), no
-  word that a reachable store writes at a static address (``written``: a variable kept among
+  word that a reachable store writes at a static address (``store_targets``: a variable kept among
   the code, as the 1975 programs keep theirs after their returns, whose value decodes as some
   instruction and would otherwise be compiled, found changed and compiled again, frame after
   frame), and no word of ``volatile`` (rewritten under an earlier translation: self-modifying
@@ -71,7 +71,7 @@ def static_target(d: Fields) -> int | None:
     return None
 
 
-def written(reach: dict[int, Fields]) -> frozenset[int]:
+def store_targets(reach: dict[int, Fields]) -> frozenset[int]:
     """The addresses that the stores among ``reach`` (STA, IM) write at a static address
     (``predecode.AM_STATIC``: page zero or P-relative, without I and X)."""
     return frozenset(d.field for d in reach.values()
@@ -121,7 +121,7 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray,
             if q + 1 < MEMORY and slot_of[q + 1] != slot_of[q]:
                 leaders.add(q + 1)
             q += 1
-    left_out = volatile | written(reach)
+    left_out = volatile | store_targets(reach)
     leaders.update(q + 1 for q in left_out if q in reach)
     blocks: list[list[int]] = []
     block: list[int] = []

@@ -399,7 +399,7 @@ def test_code_rewritten_every_frame_is_not_compiled_every_frame(monkeypatch, ind
     goes back to Python, and the next compiled call looked for a translation whose words all hold):
     every frame compiled a new translation (100 frames: 100 compiles, 9 s). An IM at a static
     address (P-relative) names the word it rewrites: that word is left out of the first
-    translation (``blocks.written``), one translation. Through a pointer it is found rewritten
+    translation (``blocks.store_targets``), one translation. Through a pointer it is found rewritten
     after the first miss and left to the interpreter from then on: two translations. The flight
     is the reference's either way."""
     translations = made(monkeypatch)
