@@ -9,7 +9,7 @@ whose ``Table`` (rows in run order, so local and cluster tables are identical) `
 writes as CSV or Parquet and ``read_csv`` reads back (``table``). Ctrl-C during ``run_sweep``
 ends its workers and raises ``SweepInterrupted`` with the runs that finished.
 """
-from kss747.cues import CUES, body_rates, cue_errors  # as before: the ones in kss747.cues
+from kss747.cues import CUES, cue_errors  # as before: the ones in kss747.cues
 from kss747.dec_constants import DecConstant, constant, dec_constants, patched_image
 from kss747.errors import SpecError, SweepError, SweepInterrupted, TableError
 from kss747.sweep.cluster import CLOSE_TIMEOUT_S, HANDSHAKE_TIMEOUT_S, WORKERS_TIMEOUT_S
@@ -55,7 +55,7 @@ __all__ = [
     "INPUT_GROUPS", "MAX_DEPTH", "MAX_NAME", "MAX_RUNS", "MAX_TEXT", "MAX_WORKERS",
     "METRIC_COLUMNS", "NOT_FLOWN", "Result", "Run", "SCALABLE", "SPEC_LIMIT", "STATUSES",
     "Spec", "SpecError", "SweepError", "SweepInterrupted", "TABLE_FORMATS", "Table",
-    "TableError", "WORKERS_TIMEOUT_S", "body_rates", "check_table_path", "constant",
+    "TableError", "WORKERS_TIMEOUT_S", "check_table_path", "constant",
     "table_csv", "cue_errors", "dec_constants", "fly_run", "load_spec", "local_workers",
     "make_table", "metrics", "parameter_columns", "parameters", "parquet_bytes",
     "patched_image", "read_csv", "run_sweep", "scaled_history", "scenario_of", "stroke_used",

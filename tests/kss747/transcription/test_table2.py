@@ -18,7 +18,7 @@ from kss747.transcription import errata as tr
 from sigma2.asm import assemble_file
 from sigma2.isa import signed
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 SEED = ROOT / ab.SEED
 ERRATA = ROOT / tr.ERRATA
 

@@ -22,7 +22,7 @@ from sigma2 import isa
 from sigma2.asm import assemble_file
 from sigma2.cli import main as sigma2_main
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 SEED = ROOT / ab.SEED
 ERRATA = ROOT / tr.ERRATA
 

@@ -12,7 +12,7 @@ import pytest
 
 from kss747.transcription import appendix_b as ab
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 SEED = ROOT / ab.SEED
 
 
