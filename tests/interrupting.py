@@ -22,7 +22,8 @@ TESTS_ON_PATH = {"PYTHONPATH": os.pathsep.join(
 """A child's environment in which this directory's helper modules (``blocking_flyers``) can be
 imported, by the child and by the worker processes it starts."""
 PATIENCE_S = 300          # start-up and the first runs on a loaded machine: a hang guard
-EXIT_S = 60               # from SIGINT to the exit: a hang guard (tools/bench/ctrl_c.py: < 2 s)
+EXIT_S = 300              # from SIGINT to the exit: a hang guard only (60 s tripped once at
+                          # load 6); how prompt the exit is: tools/bench/ctrl_c.py (< 2 s)
 
 INSIDE = textwrap.dedent("""
     import importlib, sys
