@@ -4,7 +4,7 @@
 ``REGION_BLOCKS`` blocks each), ``run_blocks_R``, in the C calling convention:
 
     int64 run_blocks_R(int64 *state, uint16 *mem, int64 *frame_counts, int64 *total,
-                       int8 *valid, int32 *block_at)
+                       int8 *valid, int32 *block_at, int64 *profile, int64 *events)
 
 ``state`` holds P L T X1 X2 E A OV C (``STATE``), the frame's instructions so far
 (``EXECUTED``), the number it may reach (``LIMIT``) and the offset of the frame's first row in
@@ -21,7 +21,10 @@ translated from) and fits under the limit, and returns, registers written back:
 
 Each block adds its static counts (instructions, cycles, MULs, DIVs, fixed shift positions) to
 its range's row of ``frame_counts`` and to ``total`` as it ends; indexed shift counts are
-added as they happen.
+added as they happen. A profiled module (``generate(profiled=True)``) also counts each
+instruction as it runs into its address's rows of the machine's ``profile`` (the counters,
+``state.Counter``) and ``events`` (``semantics.EVENTS``: the bits of ``execute_counted``'s
+events), as the profiled interpreter does; an unprofiled one never touches them.
 
 Nothing here computes what an instruction does: each instruction is a call of its handler's
 ``semantics.execute`` from the kernel library (``kernels.py``, compiled by numba from the
@@ -37,13 +40,14 @@ from __future__ import annotations
 
 from llvmlite import ir
 
-from sigma2 import alu, blocks, isa, kernels
+from sigma2 import alu, blocks, isa, kernels, semantics
 from sigma2.predecode import AM_BASED, AM_STATIC, Fields
 from sigma2.state import N_COUNTERS, Counter
 
 I8, I16, I32, I64 = ir.IntType(8), ir.IntType(16), ir.IntType(32), ir.IntType(64)
 SIGNATURE = ir.FunctionType(I64, [I64.as_pointer(), I16.as_pointer(), I64.as_pointer(),
-                                  I64.as_pointer(), I8.as_pointer(), I32.as_pointer()])
+                                  I64.as_pointer(), I8.as_pointer(), I32.as_pointer(),
+                                  I64.as_pointer(), I64.as_pointer()])
 STATE = ("p", "l", "t", "x1", "x2", "e", "a", "ov", "c")
 EXECUTED, LIMIT, ROW = len(STATE), len(STATE) + 1, len(STATE) + 2
 STATE_WORDS = ROW + 1
@@ -65,8 +69,8 @@ class _Function:
         self.fn = ir.Function(module, SIGNATURE, name)
         for arg in self.fn.args:
             arg.add_attribute("noalias")
-        self.state, self.mem, self.frame_counts, self.total, self.valid, self.block_at = \
-            self.fn.args
+        (self.state, self.mem, self.frame_counts, self.total, self.valid, self.block_at,
+         self.profile, self.events) = self.fn.args
         self.b = ir.IRBuilder(self.fn.append_basic_block("entry"))
         self.var = {name: self.b.alloca(I64, name=name) for name in STATE + ("executed",
                                                                              "status")}
@@ -99,8 +103,12 @@ class _Function:
         b = self.b
         for base, offset in ((self.frame_counts, b.add(self.row, _c(slot * N_COUNTERS + k))),
                              (self.total, _c(k))):
-            target = b.gep(base, [offset])
-            b.store(b.add(b.load(target), amount), target)
+            self.add(base, offset, amount)
+
+    def add(self, base: ir.Value, offset: ir.Value, amount: ir.Value) -> None:
+        """``base[offset] += amount`` (int64 arrays)."""
+        target = self.b.gep(base, [offset])
+        self.b.store(self.b.add(self.b.load(target), amount), target)
 
     def leave(self, status: int, p: ir.Value | None = None) -> None:
         """Return ``status`` (after setting P to ``p``)."""
@@ -123,9 +131,10 @@ class _Blocks:
 
     def __init__(self, f: _Function, code: blocks.Code, runs: list[list[int]],
                  numbers: range, block_of_word: dict[int, int], until: int, slot_of,
-                 declared: kernels.Declared):
+                 declared: kernels.Declared, profiled: bool):
         self.f, self.code, self.runs, self.numbers, self.until = f, code, runs, numbers, until
         self.slot_of, self.block_of_word, self.kernels = slot_of, block_of_word, declared
+        self.profiled = profiled
         self.heads = {runs[n][0]: f.fn.append_basic_block(f"h{runs[n][0]:04X}") for n in numbers}
         self.dispatch = f.fn.append_basic_block("dispatch")
         self.check = f.fn.append_basic_block("check_end")
@@ -262,14 +271,31 @@ class _Blocks:
         out = b.call(self.kernels.execute[d.handler],
                      [_c(d.word), ea, ew, _c((q + 1) & isa.WORD_MASK)]
                      + [f.get(name) for name in STATE[1:]])
-        p, *registers, store, positions = (b.extract_value(out, k)
-                                           for k in range(kernels.RESULTS))
+        p, *registers, store, positions, events = (b.extract_value(out, k)
+                                                   for k in range(kernels.RESULTS))
         f.assign(**dict(zip(STATE[1:], registers)))
         if d.stores:
             f.store(ea, store)
         if shift_slot is not None:
             f.count(shift_slot, N_SHIFT, positions)
+        if self.profiled:
+            self._profile(q, d, positions, events)
         return p
+
+    def _profile(self, q: int, d: Fields, positions: ir.Value, events: ir.Value) -> None:
+        """The instruction at ``q`` counted into its rows of ``profile`` (instructions,
+        cycles, MULs, DIVs, shift positions: as ``_block`` counts it into its range) and
+        ``events`` (bit k of ``semantics.execute_counted``'s events into column k)."""
+        f, b = self.f, self.f.b
+        counts = {N_INSTR: _c(1), N_CYCLES: _c(d.cost), N_MUL: _c(int(d.handler == isa.OP_MUL)),
+                  N_DIV: _c(int(d.handler == isa.OP_DIV)),
+                  N_SHIFT: positions if d.handler == isa.OP_S else _c(0)}
+        for k, amount in counts.items():
+            if not (isinstance(amount, ir.Constant) and amount.constant == 0):
+                f.add(f.profile, _c(q * N_COUNTERS + k), amount)
+        for k in range(semantics.N_EVENTS):         # LLVM drops the adds of a constant 0
+            f.add(f.events, _c(q * semantics.N_EVENTS + k),
+                  b.and_(b.lshr(events, _c(k)), _c(1)))
 
 
 REGION_BLOCKS = 64
@@ -283,14 +309,17 @@ def regions(runs: list[list[int]]) -> list[range]:
             for k in range(0, len(runs), REGION_BLOCKS)]
 
 
-def generate(code: blocks.Code, runs: list[list[int]], until: int, slot_of) -> str:
+def generate(code: blocks.Code, runs: list[list[int]], until: int, slot_of,
+             profiled: bool = False) -> str:
     """The module's IR text for the blocks ``runs`` of ``code`` (``until``: the frame's end
-    address; ``slot_of``: the range of each address): function ``f"{FUNCTION}_{r}"`` runs the
-    blocks of ``regions(runs)[r]`` and leaves with ``NO_BLOCK`` for a block of another."""
+    address; ``slot_of``: the range of each address; ``profiled``: counting per address):
+    function ``f"{FUNCTION}_{r}"`` runs the blocks of ``regions(runs)[r]`` and leaves with
+    ``NO_BLOCK`` for a block of another."""
     module = ir.Module(name="sigma2_blocks")
-    declared = kernels.Declared(module)
+    declared = kernels.Declared(module, profiled)
     block_of_word = {q: number for number, block in enumerate(runs) for q in block}
     for r, numbers in enumerate(regions(runs)):
         f = _Function(module, f"{FUNCTION}_{r}")
-        _Blocks(f, code, runs, numbers, block_of_word, until, slot_of, declared).emit()
+        _Blocks(f, code, runs, numbers, block_of_word, until, slot_of, declared,
+                profiled).emit()
     return str(module)

@@ -7,17 +7,18 @@ with each word's fields as constants, and ``translate.py`` links the library int
 only the block structure and the constant folding are the translator's own. The library
 (``ir_text``) holds, in the C calling convention:
 
-- ``execute_name(h)`` for each handler ``h`` of ``semantics.HANDLERS``: ``{i64 x 11}
-  (i64 w, ea, ew, p, l, t, x1, x2, e, a, ov, c)``, which is ``semantics.execute(h, ...)``
-  (``EXECUTE``);
+- ``execute_name(h, counted)`` for each handler ``h`` of ``semantics.HANDLERS``: ``{i64 x 12}
+  (i64 w, ea, ew, p, l, t, x1, x2, e, a, ov, c)``, which is ``semantics.execute_counted(h,
+  ...)`` (``EXECUTE``); with ``counted`` false its events are 0 (``semantics.execute``: the
+  code of a run without a profile, in which LLVM drops the events' computation);
 - ``DIRECT_BASE``: ``i64 (i64 w, p, x2)``, ``alu.direct_base``; ``POST_INDEX``: ``i64 (i64
   address, w, x1)``, ``alu.post_index`` (``ADDRESS``).
 
-numba compiles ``semantics.execute`` once (the same source the interpreter compiles inline, its
-kernels registered by ``jit.py``); a small wrapper per handler passes the handler as a constant,
-and LLVM optimises each wrapper down to that handler's case. That takes a few seconds, once
-per process that translates new code: ``translate.py`` keeps the text on disk with the object
-code, under a name stamped with everything it depends on.
+numba compiles ``semantics.execute_counted`` once (the same source the profiled interpreter
+compiles inline, its kernels registered by ``jit.py``); a small wrapper per handler passes the
+handler as a constant, and LLVM optimises each wrapper down to that handler's case. That
+takes a few seconds, once per process that translates new code: ``translate.py`` keeps the text
+on disk with the object code, under a name stamped with everything it depends on.
 """
 from __future__ import annotations
 
@@ -30,8 +31,8 @@ from numba import njit, types
 from sigma2 import alu, jit, semantics
 
 I64 = ir.IntType(64)
-RESULTS = 11
-"""``semantics.execute``'s results: p l t x1 x2 e a ov c, store, positions."""
+RESULTS = 12
+"""``semantics.execute_counted``'s results: p l t x1 x2 e a ov c, store, positions, events."""
 EXECUTE = ir.FunctionType(ir.LiteralStructType([I64] * RESULTS), [I64] * 12)
 ADDRESS = ir.FunctionType(I64, [I64] * 3)
 DIRECT_BASE, POST_INDEX = "sigma2_direct_base", "sigma2_post_index"
@@ -39,20 +40,22 @@ SOURCES = jit.KERNEL_MODULES
 """The modules whose contents decide the library (with numba's and llvmlite's versions)."""
 
 
-def execute_name(handler: int) -> str:
-    return f"sigma2_execute_{handler}"
+def execute_name(handler: int, counted: bool) -> str:
+    return f"sigma2_execute_{'counted_' if counted else ''}{handler}"
 
 
 def names() -> tuple[str, ...]:
     """The library's functions."""
-    return tuple(execute_name(h) for h in semantics.HANDLERS) + (DIRECT_BASE, POST_INDEX)
+    return tuple(execute_name(h, counted) for counted in (False, True)
+                 for h in semantics.HANDLERS) + (DIRECT_BASE, POST_INDEX)
 
 
 class Declared:
-    """The library's functions declared in one module (``codegen``'s)."""
+    """The library's functions declared in one module (``codegen``'s): ``execute[h]`` counts
+    the events if ``counted`` (a profiled translation), else gives 0 for them."""
 
-    def __init__(self, module: ir.Module):
-        self.execute = {h: ir.Function(module, EXECUTE, execute_name(h))
+    def __init__(self, module: ir.Module, counted: bool):
+        self.execute = {h: ir.Function(module, EXECUTE, execute_name(h, counted))
                         for h in semantics.HANDLERS}
         self.direct_base = ir.Function(module, ADDRESS, DIRECT_BASE)
         self.post_index = ir.Function(module, ADDRESS, POST_INDEX)
@@ -80,17 +83,20 @@ def _wrappers(module: ir.Module) -> list[str]:
     i64 = types.int64
     execute_signature = types.UniTuple(i64, RESULTS)(*[i64] * 13)
     address_signature = i64(i64, i64, i64)
-    execute, library, context = _numba_function(module, semantics.execute, execute_signature)
+    execute, library, context = _numba_function(module, semantics.execute_counted,
+                                                execute_signature)
     libraries = [library]
-    for h in semantics.HANDLERS:
-        wrapper = ir.Function(module, EXECUTE, execute_name(h))
-        b = ir.IRBuilder(wrapper.append_basic_block())
-        value = _call(b, execute, context, execute_signature,
-                      [ir.Constant(I64, h)] + list(wrapper.args))
-        result = ir.Constant(EXECUTE.return_type, None)
-        for k in range(RESULTS):
-            result = b.insert_value(result, b.extract_value(value, k), k)
-        b.ret(result)
+    for counted in (False, True):
+        for h in semantics.HANDLERS:
+            wrapper = ir.Function(module, EXECUTE, execute_name(h, counted))
+            b = ir.IRBuilder(wrapper.append_basic_block())
+            value = _call(b, execute, context, execute_signature,
+                          [ir.Constant(I64, h)] + list(wrapper.args))
+            result = ir.Constant(EXECUTE.return_type, None)
+            for k in range(RESULTS if counted else RESULTS - 1):
+                result = b.insert_value(result, b.extract_value(value, k), k)
+            b.ret(result if counted else b.insert_value(result, ir.Constant(I64, 0),
+                                                        RESULTS - 1))
     for name, kernel in ((DIRECT_BASE, alu.direct_base), (POST_INDEX, alu.post_index)):
         compiled, library, context = _numba_function(module, kernel, address_signature)
         libraries.append(library)

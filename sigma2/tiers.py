@@ -7,8 +7,9 @@ leave the machine exactly alike (``tests/test_translate.py``), so the choice is 
 only: a short run would spend more on translating (milliseconds with the code's object file on
 disk, about a second to compile the KSS code the first time) than it saves, a long one gains
 about 8x. The count is the machine's own (``Counter.INSTRUCTIONS``: a flight flown in chunks,
-or runs one after the other, warm the same machine); machines with a per-address profile or
-less than 64K words stay in the interpreter, which alone counts per address.
+or runs one after the other, warm the same machine); machines of less than 64K words stay in
+the interpreter. A machine with a per-address profile runs translated code that counts per
+address too (``codegen.generate(profiled=True)``), to the same ``profile`` and ``events``.
 
 ``drive`` is the one driver of both ``Machine.run(fast=True)`` and ``run_frames(fast=True)``:
 compiled calls of a ``job.Job`` in slices, Python executing what they hand back.
@@ -23,8 +24,8 @@ from sigma2.state import Counter, MachineState
 
 
 def _eligible(m: MachineState) -> bool:
-    """No per-address profile and 64K words: ``m`` may run translated."""
-    return m.profile is None and m.memory_words == translate.MEMORY
+    """64K words: ``m`` may run translated (with its profile, if it has one)."""
+    return m.memory_words == translate.MEMORY
 
 
 def translates(m: MachineState) -> bool:

@@ -1,13 +1,16 @@
 """The block translator: a run as native code, exactly as the interpreters run it.
 
-A 64K machine without a profile comes here once it has run ``machine.translate_after``
-instructions, from the frame runner and from ``Machine.run`` alike (``tiers.py``). The code
+A 64K machine comes here once it has run ``machine.translate_after`` instructions, from the
+frame runner and from ``Machine.run`` alike (``tiers.py``). The code
 reachable from the frame's start (or from P) is cut into basic blocks (``blocks.discover``),
 written out as LLVM IR (``codegen.generate``: a function per region of blocks), linked with
-the kernel library (``kernels.py``: ``semantics.execute`` compiled by numba) and compiled by
-LLVM (llvmlite, numba's own binding). Its object code, and the library's IR, are kept on disk
-under ``cache_directory()``, named by the hash of the code, the translator's and the kernels'
-sources, numba's and llvmlite's versions and the host CPU, so the next run of the same code
+the kernel library (``kernels.py``: ``semantics.execute_counted`` compiled by numba) and
+compiled by LLVM (llvmlite, numba's own binding). A machine with a per-address profile runs
+other code, which also counts each instruction into ``profile`` and ``events`` as the profiled
+interpreter does (``codegen.generate(profiled=True)``). Its object code, and the library's
+IR, are kept on disk under ``cache_directory()``, named by the hash of the code, whether it is
+profiled, the translator's and the kernels' sources, numba's and llvmlite's versions and the
+host CPU, so the next run of the same code
 loads it at once; the process runs that code, so the cache is used only as ``sigma2.files``
 allows (a private directory, regular files of bounded size); it keeps at most
 ``cache_limit()`` bytes, the least recently used entries evicted first
@@ -201,9 +204,9 @@ class Translation:
     """The compiled blocks of one code and the tables that keep them exact."""
 
     def __init__(self, code: blocks.Code, runs: list[list[int]], key: bytes, until: int,
-                 slot_of: np.ndarray):
+                 slot_of: np.ndarray, profiled: bool = False):
         self.blocks = runs
-        ir_text = lambda: codegen.generate(code, runs, until, slot_of)  # noqa: E731
+        ir_text = lambda: codegen.generate(code, runs, until, slot_of, profiled)  # noqa: E731
         regions = codegen.regions(runs)
         self.engine, self.functions = _load(
             _object_code(key, ir_text, kernels.target_machine()), len(regions),
@@ -233,20 +236,22 @@ class Translation:
 KEPT = 32
 """Translations kept in a process (the least recently used goes first)."""
 _TRANSLATIONS: OrderedDict[bytes, Translation] = OrderedDict()
-_LAST: OrderedDict[tuple[int, int, int], tuple[Translation, frozenset[int], int]] = \
+_LAST: OrderedDict[tuple[int, int, int, bool], tuple[Translation, frozenset[int], int]] = \
     OrderedDict()
-"""Per (start, until, ranges): the last translation, the words left out of translations
-(``volatile``) and the machine's instruction count when the translation was taken."""
+"""Per (start, until, ranges, profiled): the last translation, the words left out of
+translations (``volatile``) and the machine's instruction count when the translation was
+taken."""
 SHORT_LIVED = 2_000_000
 """Instructions: a translation whose words change sooner (self-modifying code) did not pay
 for its compile; those words are left to the interpreter from then on."""
 
 
 def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
-                n_slots: int, p: int = -1, now: int = 0) -> Translation:
+                n_slots: int, p: int = -1, now: int = 0, profiled: bool = False) -> Translation:
     """The translation of the code in ``mem`` from ``start`` (from ``p`` if ``start`` < 0:
-    ``Machine.run``), kept per code (its blocks and their words), end address and ranges: a
-    sweep that patches only data flies one. The last one for (start, until, ranges) is taken
+    ``Machine.run``), counting per address if ``profiled``, kept per code (its blocks and their
+    words), end address, ranges and profiling: a sweep that patches only data flies one. The
+    last one for (start, until, ranges, profiled) is taken
     again at once while its words and ranges hold (each call of a long flight; for
     ``Machine.run``, while it has a block at ``p``, wherever the last slice stopped): a block
     holds its words however the rest of memory changed, and code that another discovery would
@@ -254,7 +259,8 @@ def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
     (``now``: the machine's count) of the translation are self-modifying code: later
     translations leave them out (``blocks.discover``'s ``volatile``), so that code rewritten
     every frame, with a handler call in each, is not compiled every frame."""
-    last, volatile, then = _LAST.get((start, until, n_slots), (None, frozenset(), 0))
+    last, volatile, then = _LAST.get((start, until, n_slots, profiled),
+                                     (None, frozenset(), 0))
     if last is not None:
         if last.holds(mem, slot_of) and (start >= 0 or last.block_at[p] >= 0):
             return last
@@ -265,15 +271,16 @@ def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
     runs = blocks.discover(code, start if start >= 0 else p, until, slot_of, volatile)
     addresses = np.array([q for b in runs for q in b], dtype=np.int64)
     starts = np.array([b[0] for b in runs], dtype=np.int64)
-    key = b"".join((np.array([until, n_slots], dtype=np.int64).tobytes(), starts.tobytes(),
+    key = b"".join((np.array([until, n_slots, profiled], dtype=np.int64).tobytes(),
+                    starts.tobytes(),
                     addresses.tobytes(), mem[addresses].tobytes(), slot_of[addresses].tobytes()))
     key = hashlib.sha256(key).digest()
     if key not in _TRANSLATIONS:
-        _TRANSLATIONS[key] = Translation(code, runs, key, until, slot_of)
+        _TRANSLATIONS[key] = Translation(code, runs, key, until, slot_of, profiled)
         while len(_TRANSLATIONS) > KEPT:
             _TRANSLATIONS.popitem(last=False)
     _TRANSLATIONS.move_to_end(key)
-    _LAST[start, until, n_slots] = _TRANSLATIONS[key], volatile, now
+    _LAST[start, until, n_slots, profiled] = _TRANSLATIONS[key], volatile, now
     while len(_LAST) > KEPT:
         _LAST.popitem(last=False)
     return _TRANSLATIONS[key]
@@ -281,7 +288,8 @@ def translation(mem: np.ndarray, start: int, until: int, slot_of: np.ndarray,
 
 # ------------------------------------------------------------------ the compiled driver
 @intrinsic
-def _call_blocks(typingctx, address, state, mem, frame_counts, total, valid, block_at):
+def _call_blocks(typingctx, address, state, mem, frame_counts, total, valid, block_at,
+                 profile, events):
     """Call the ``run_blocks_R`` (``codegen.SIGNATURE``) at ``address`` with these arrays'
     data."""
 
@@ -291,7 +299,8 @@ def _call_blocks(typingctx, address, state, mem, frame_counts, total, valid, blo
                     for t, v, p in zip(signature.args[1:], args[1:], kind.args)]
         return builder.call(builder.inttoptr(args[0], kind.as_pointer()), pointers)
 
-    return types.int64(address, state, mem, frame_counts, total, valid, block_at), emit
+    return (types.int64(address, state, mem, frame_counts, total, valid, block_at, profile,
+                        events), emit)
 
 
 @njit(cache=True)
@@ -320,18 +329,21 @@ def _stale(addresses, tables):
             tables.valid[b] = 0
 
 
-_INTERPRET = fast.LOOPS[0]
 jit.StampedLocator.register(__file__, fast, codegen, layout, state,   # compiled into _fly
                             *jit.KERNEL_MODULES)
 
 
+_INTERPRET, _INTERPRET_PROFILED = fast.LOOPS
+
+
 @njit(cache=True)
-def _fly(job, tables, slice_size):
+def _fly(job, tables, slice_size, profiled):
     """``fast.py``'s loop (a ``job.Job`` for ``slice_size`` instructions at most; its status)
     through the compiled blocks (``tables``): runs of blocks from P while they fit; a frame's
     start and end as the interpreter does them (``job.begin_frame`` / ``end_frame``); and one
-    instruction at a time in the interpreter where no block starts, or at a block they refuse
-    (stale, or past the limit)."""
+    instruction at a time in the interpreter (``fast.LOOPS[profiled]``: counting per address
+    if ``profiled``, as the blocks of a profiled translation do) where no block starts, or at
+    a block they refuse (stale, or past the limit)."""
     mem, regs, flags, control = job.mem, job.regs, job.flags, job.control
     inputs, block_at, region_of, valid = (job.input_addresses, tables.block_at,
                                           tables.region_of, tables.valid)
@@ -364,9 +376,10 @@ def _fly(job, tables, slice_size):
             for k in range(7):
                 state[k] = regs[ST_REGISTERS[k]]
             state[7], state[8] = flags[0], flags[1]
-            state[ST_EXECUTED], state[ST_LIMIT], state[ST_ROW] = executed, limit, frame * stride
+            state[ST_EXECUTED], state[ST_LIMIT] = executed, limit
+            state[ST_ROW] = frame * stride
             outcome = _call_blocks(tables.functions[region], state, mem, job.frame_counts,
-                                   total, valid, block_at)
+                                   total, valid, block_at, job.profile, job.events)
             for k in range(7):
                 regs[ST_REGISTERS[k]] = state[k]
             flags[0], flags[1] = state[7], state[8]
@@ -378,7 +391,7 @@ def _fly(job, tables, slice_size):
         # one instruction in the interpreter (which also ends the frame if P reaches until)
         op = mem[regs[isa.P]] >> 12
         control[FRAME], control[EXECUTED] = frame, executed
-        status = _INTERPRET(job, 1)
+        status = _INTERPRET_PROFILED(job, 1) if profiled else _INTERPRET(job, 1)
         if op == isa.OP_STA or op == isa.OP_IM:
             _recheck_all(mem, tables)
         if control[FRAME] != frame:
@@ -395,9 +408,12 @@ def _fly(job, tables, slice_size):
 
 
 def run(m: MachineState, job: layout.Job, slice_size: int = fast.SLICE) -> int:
-    """As ``fast.run`` (a job, its status) on a 64K machine without a profile, through the
-    blocks of the code at the job's start (at P if it has none)."""
+    """As ``fast.run`` (a job, its status) on a 64K machine, through the blocks of the code at
+    the job's start (at P if it has none), translated to count per address if ``m`` has a
+    profile."""
     control = job.control
+    profiled = m.profile is not None
     tr = translation(m.mem, int(control[START]), int(control[UNTIL]), job.slot_of,
-                     job.frame_counts.shape[1], m.p, int(m.counts[Counter.INSTRUCTIONS]))
-    return _fly(job, tr.tables, slice_size)
+                     job.frame_counts.shape[1], m.p, int(m.counts[Counter.INSTRUCTIONS]),
+                     profiled)
+    return _fly(job, tr.tables, slice_size, profiled)

@@ -56,14 +56,16 @@ class FrameLoop:
         self.frames = len(self.words)
 
     def run(self, frames: int | None = None,
-            translate_after: int = DEFAULT_TRANSLATE_AFTER) -> Timed:
+            translate_after: int = DEFAULT_TRANSLATE_AFTER, profile: bool = False) -> Timed:
         """Fly the first ``frames`` frames (all by default) on a fresh machine: as ``fly``
         does (interpreted, then translated once the machine has run ``translate_after``
         instructions, ``fly``'s default; ``state.MAX_BUDGET``: on the compiled interpreter
-        alone, ``fast.run``)."""
+        alone, ``fast.run``), counting per address if ``profile`` (``fly(profile=True)``)."""
         words = self.words[:frames]
         m = Machine(translate_after=translate_after)
         m.mem[:] = self.image.memory
+        if profile:
+            m.enable_profile()
         wall, cpu = time.perf_counter(), time.thread_time()
         run_frames(m, harness.FRAME_START, harness.FRAME_END, self.addresses, words,
                    self.record, ranges=self.image.sections,
