@@ -7,12 +7,14 @@ overflow in closed form, the divide by ``fmod``). Exhaustively over one 16-bit o
 others sampled, every shift count, every COPY code, every branch predicate over every indicator and
 register sign case, every address mode.
 
-Each instruction word is translated as a block of its own (``translate.Translation``) and run
-directly (``translate._call_blocks``) for every case: registers and indicators in, the operand
-word planted at its effective address; out come the registers, P, the word at that address
-(a store) and the block's counts. ``semantics.execute`` runs the same cases compiled by numba
-(the handler chosen at run time, nothing folded) and, for a random sample, as plain Python, so
-that numba's integers are held to Python's too.
+Each instruction word is translated as a block of its own (``translate.Translation``), without
+and with the per-address profile, and run directly (``translate._call_blocks``) for every case:
+registers and indicators in, the operand word planted at its effective address; out come the
+registers, P, the word at that address (a store), the block's counts and the instruction's
+rows of ``profile`` and ``events`` (``semantics.EVENTS``: the overflow it raised itself, the
+shift that lost bits; untouched without the profile). ``semantics.execute_counted`` runs the
+same cases compiled by numba (the handler chosen at run time, nothing folded) and, for a random
+sample, as plain Python, so that numba's integers are held to Python's too.
 
 So a broken rule fails here three ways: a kernel of ``alu.py`` or a case of
 ``semantics.execute`` (both engines against the oracle), the translator's own part (the wiring
@@ -44,13 +46,16 @@ REGISTERS = ("l", "t", "x1", "x2", "e", "a", "ov", "c")
 # execute's ea and ew, handler, word
 Q, REGS, PLANT, PLANTED, PTR, PTR_WORD, EA, EW, HANDLER, WORD = 0, 1, 9, 10, 11, 12, 13, 14, 15, 16
 COLUMNS = 17
-# result columns: P L T X1 X2 E A OV C, the planted cell after, counts (5), executed
-RESULT = 16
+# result columns: P L T X1 X2 E A OV C, the planted cell after, counts (5), executed, the
+# instruction's profile row (5) and events row (overflow, shift loss)
+PROFILE, EVENTS = 16, 21
+RESULT = 23
 
 
 @njit
-def _run(functions, region_of, valid, block_at, mem, cases, out):
-    """Each case through its translated block (one instruction: the limit refuses a second)."""
+def _run(functions, region_of, valid, block_at, mem, cases, out, profile, events):
+    """Each case through its translated block (one instruction: the limit refuses a second),
+    with the machine's ``profile`` and ``events``."""
     state = np.zeros(codegen.STATE_WORDS, dtype=np.int64)
     counts = np.zeros((1, 1, 5), dtype=np.int64)
     total = np.zeros(5, dtype=np.int64)
@@ -65,43 +70,51 @@ def _run(functions, region_of, valid, block_at, mem, cases, out):
         if cases[i, PTR] >= 0:
             mem[cases[i, PTR]] = cases[i, PTR_WORD]
         counts[:] = 0
+        profile[q], events[q] = 0, 0
         translate._call_blocks(functions[region_of[q]], state, mem, counts, total, valid,
-                               block_at)
+                               block_at, profile, events)
         for k in range(9):
             out[i, k] = state[k]
         out[i, 9] = mem[cases[i, PLANT]]
         for k in range(5):
             out[i, 10 + k] = counts[0, 0, k]
         out[i, 15] = state[codegen.EXECUTED] if mem[STRAY] == 0x5A5A else -1
+        out[i, PROFILE:EVENTS], out[i, EVENTS:] = profile[q], events[q]
         mem[cases[i, PLANT]] = 0
         if cases[i, PTR] >= 0:
             mem[cases[i, PTR]] = 0
 
 
 @njit
-def _expect(cases, cost, out):
-    """What ``semantics.execute`` (compiled as the interpreter compiles it) says for each case;
-    ``cost``: the memory cycles of each case's word (``timing.instruction_cycles``)."""
+def _expect(cases, cost, out, profiled):
+    """What ``semantics.execute_counted`` (compiled as the profiled interpreter compiles it)
+    says for each case; ``cost``: the memory cycles of each case's word
+    (``timing.instruction_cycles``); the profile and events rows 0 unless ``profiled``."""
     for i in range(cases.shape[0]):
         c = cases[i]
         h, w = c[HANDLER], c[WORD]
-        r = semantics.execute(h, w, c[EA], c[EW], (c[Q] + 1) & 0xFFFF, c[REGS], c[REGS + 1],
-                              c[REGS + 2], c[REGS + 3], c[REGS + 4], c[REGS + 5], c[REGS + 6],
-                              c[REGS + 7])
+        r = semantics.execute_counted(h, w, c[EA], c[EW], (c[Q] + 1) & 0xFFFF, c[REGS],
+                                      c[REGS + 1], c[REGS + 2], c[REGS + 3], c[REGS + 4],
+                                      c[REGS + 5], c[REGS + 6], c[REGS + 7])
         for k in range(9):
             out[i, k] = r[k]
         out[i, 9] = r[9] if (h == isa.OP_STA or h == isa.OP_IM) else c[PLANTED]
         out[i, 10], out[i, 11] = 1, cost[i]
         out[i, 12], out[i, 13] = h == isa.OP_MUL, h == isa.OP_DIV
         out[i, 14], out[i, 15] = r[10], 1
+        if profiled:
+            for k in range(5):
+                out[i, PROFILE + k] = out[i, 10 + k]
+            out[i, EVENTS], out[i, EVENTS + 1] = r[11] & 1, (r[11] >> 1) & 1
 
 
 def python_expect(case) -> list[int]:
-    """The same, in plain Python (``semantics.execute`` over ``alu.py`` as they are)."""
+    """The same, in plain Python (``semantics.execute_counted`` over ``alu.py`` as they are):
+    the registers, M[EA] and the events row."""
     c = [int(x) for x in case]
     h, w = c[HANDLER], c[WORD]
-    r = semantics.execute(h, w, c[EA], c[EW], (c[Q] + 1) & 0xFFFF, *c[REGS:REGS + 8])
-    return [*r[:9], r[9] if h in semantics.STORES else c[PLANTED]]
+    r = semantics.execute_counted(h, w, c[EA], c[EW], (c[Q] + 1) & 0xFFFF, *c[REGS:REGS + 8])
+    return [*r[:9], r[9] if h in semantics.STORES else c[PLANTED], r[11] & 1, r[11] >> 1]
 
 
 # ------------------------------------------------------- the oracle (docs/isa.md, sections 3-6)
@@ -186,9 +199,11 @@ def _copy(w: int, regs: dict, c):
             out_of_range(signed16(d) + signed16(s) + carry_in))
 
 
-def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
+def oracle(cases: np.ndarray, cost: np.ndarray, profiled: bool) -> np.ndarray:
     """What docs/isa.md says each case gives, in ``_run``'s result columns: the word M[EA] is the
-    planted one (the EA column: where the case planted it, ``operand_address``'s)."""
+    planted one (the EA column: where the case planted it, ``operand_address``'s); if
+    ``profiled``, the instruction's profile row is its counts and its events row the overflow
+    it raised itself (OV before it aside) and, for a shift, that overflow as a loss of bits."""
     out = np.zeros((len(cases), RESULT), dtype=np.int64)
     for w in np.unique(cases[:, WORD]):
         rows = cases[:, WORD] == w
@@ -199,6 +214,7 @@ def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
         a, e, x1, ov, c = regs["a"], regs["e"], regs["x1"], regs["ov"], regs["c"]
         ea, ew = part[:, EA], part[:, PLANTED]
         cell, positions, op = ew.copy(), np.zeros(len(part), dtype=np.int64), w >> 12
+        raised = np.zeros(len(part), dtype=np.int64)
         name = isa.CLASSES[op].mnemonic
         if name == "LDA":
             regs["a"] = ew
@@ -211,15 +227,19 @@ def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
         elif name == "ADD":                 # OV: like signs in, the other sign out
             r = (a + ew) & M16
             regs["a"], regs["c"] = r, (a + ew) >> 16
-            regs["ov"] = ov | ((~(a ^ ew) & (a ^ r) & 0x8000) != 0)
+            raised = ((~(a ^ ew) & (a ^ r) & 0x8000) != 0) * 1
+            regs["ov"] = ov | raised
         elif name == "SUB":                 # the signed difference out of range
             regs["a"], regs["c"] = (a - ew) & M16, (a >= ew).astype(np.int64)
-            regs["ov"] = ov | out_of_range(signed16(a) - signed16(ew))
+            raised = out_of_range(signed16(a) - signed16(ew))
+            regs["ov"] = ov | raised
         elif name == "CP":
             regs["c"], regs["ov"] = (a == ew) * 1, (signed16(a) < signed16(ew)) * 1
+            raised = regs["ov"]
         elif name == "IM":
             cell, regs["c"] = (ew + 1) & M16, (ew == M16) * 1
-            regs["ov"] = ov | (ew == 0x7FFF)
+            raised = (ew == 0x7FFF) * 1
+            regs["ov"] = ov | raised
         elif name == "MUL":                 # the unsigned product, corrected for the signs
             product = (a * ew - np.where(a & 0x8000, ew << 16, 0)
                        - np.where(ew & 0x8000, a << 16, 0)) & 0xFFFFFFFF
@@ -234,7 +254,8 @@ def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
             failed = (divisor == 0) | (quotient < -0x8000) | (quotient > 0x7FFF)
             regs["e"] = np.where(failed, e, remainder & M16)
             regs["a"] = np.where(failed, a, quotient & M16)
-            regs["ov"] = ov | failed
+            raised = failed * 1
+            regs["ov"] = ov | raised
         elif name == "B":
             regs["p"] = ea
         elif name == "BC":
@@ -250,43 +271,47 @@ def oracle(cases: np.ndarray, cost: np.ndarray) -> np.ndarray:
             assert w == isa.RESET_OV_WORD
             regs["ov"] = np.zeros_like(ov)
         elif name == "S":
-            regs["e"], regs["a"], overflow, positions = _shift(w, e, a, x1, regs["x2"])
-            regs["ov"] = ov | overflow
+            regs["e"], regs["a"], raised, positions = _shift(w, e, a, x1, regs["x2"])
+            regs["ov"] = ov | raised
         else:
             dst, r, carry, overflow = _copy(w, regs, c)
             regs[dst] = r
             if carry is not None:
-                regs["c"], regs["ov"] = carry, ov | overflow
+                regs["c"], regs["ov"], raised = carry, ov | overflow, overflow
         columns = [regs[name] for name in ("p",) + REGISTERS] + [cell]
         out[rows, :10] = np.stack([np.broadcast_to(v, a.shape) for v in columns], axis=1)
         out[rows, 10], out[rows, 11] = 1, cost[rows]
         out[rows, 12], out[rows, 13] = name == "MUL", name == "DIV"
         out[rows, 14], out[rows, 15] = positions, 1
+        if profiled:
+            out[rows, PROFILE:EVENTS] = out[rows, 10:15]
+            out[rows, EVENTS], out[rows, EVENTS + 1] = raised, raised * (name == "S")
     return out
 
 
-def translated(words: list[int], tmp_path):
-    """The words as single-word blocks at CODE + 2k, translated (compiled into tmp_path)."""
+def translated(words: list[int], tmp_path, profiled: bool):
+    """The words as single-word blocks at CODE + 2k, translated (compiled into tmp_path),
+    counting per address if ``profiled``."""
     mem = np.zeros(65536, dtype=np.uint16)
     at = CODE + 2 * np.arange(len(words))
     mem[at] = words
     code = blocks.Code(mem)
     runs = [[int(q)] for q in at]
     slot_of = np.zeros(65536, dtype=np.int64)
-    key = hashlib.sha256(mem.tobytes()).digest()
-    tr = translate.Translation(code, runs, key, 0xFFFF, slot_of)
+    key = hashlib.sha256(mem.tobytes() + bytes([profiled])).digest()
+    tr = translate.Translation(code, runs, key, 0xFFFF, slot_of, profiled)
     tr.valid[:] = 1
     return tr, mem, at
 
 
 def check(words: list[int], make_cases, tmp_path, monkeypatch, sample: int = 2000) -> int:
     """Run every case of ``make_cases(k, q, fields) -> int64[n, COLUMNS]`` (columns as above,
-    HANDLER and WORD filled in here) for each word through its translated block and through
-    ``semantics.execute``; assert that both give what ``oracle`` says and, for ``sample`` random
-    cases, that plain Python's ``semantics.execute`` gives what numba's does. Returns the number
-    of cases."""
+    HANDLER and WORD filled in here) for each word through its translated block, without and
+    with the profile, and through ``semantics.execute_counted``; assert that both give what
+    ``oracle`` says and, for ``sample`` random cases, that plain Python's
+    ``semantics.execute_counted`` gives what numba's does. Returns the number of cases."""
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
-    tr, mem, at = translated(words, tmp_path)
+    at = CODE + 2 * np.arange(len(words))
     parts = []
     for k, (q, w) in enumerate(zip(at, words)):
         d = predecode.unpack(int(predecode.entry(int(q), w, 65536)))
@@ -296,24 +321,32 @@ def check(words: list[int], make_cases, tmp_path, monkeypatch, sample: int = 200
     cases = np.concatenate(parts)
     cost = np.concatenate([np.full(len(p), instruction_cycles(isa.decode(w)))
                            for p, w in zip(parts, words)])
-    ours = np.zeros((len(cases), RESULT), dtype=np.int64)
-    interpreted = np.zeros_like(ours)
-    _run(tr.functions, tr.region_of, tr.valid, tr.block_at, mem, cases, ours)
-    _expect(cases, cost, interpreted)
-    expected = oracle(cases, cost)
-    for engine, got in (("translated", ours), ("semantics.execute", interpreted)):
-        bad = np.flatnonzero((got != expected).any(axis=1))
-        assert not len(bad), describe(engine, cases[bad[0]], got[bad[0]], expected[bad[0]],
-                                      len(bad))
+    for profiled in (False, True):
+        tr, mem, _ = translated(words, tmp_path, profiled)
+        profile = np.zeros((65536, 5), dtype=np.int64)
+        events = np.zeros((65536, semantics.N_EVENTS), dtype=np.int64)
+        ours = np.zeros((len(cases), RESULT), dtype=np.int64)
+        interpreted = np.zeros_like(ours)
+        _run(tr.functions, tr.region_of, tr.valid, tr.block_at, mem, cases, ours, profile,
+             events)
+        _expect(cases, cost, interpreted, profiled)
+        expected = oracle(cases, cost, profiled)
+        for engine, got in (("translated", ours), ("semantics.execute_counted", interpreted)):
+            bad = np.flatnonzero((got != expected).any(axis=1))
+            assert not len(bad), describe(f"{engine} (profiled: {profiled})", cases[bad[0]],
+                                          got[bad[0]], expected[bad[0]], len(bad))
     rng = np.random.default_rng(len(cases))
     for i in rng.choice(len(cases), min(sample, len(cases)), replace=False):
-        assert python_expect(cases[i]) == interpreted[i, :10].tolist(), cases[i]
+        assert python_expect(cases[i]) == interpreted[i, :10].tolist() + \
+            interpreted[i, EVENTS:].tolist(), cases[i]
     return len(cases)
 
 
 def describe(engine: str, case, ours, expected, n) -> str:
-    names = ["P", "L", "T", "X1", "X2", "E", "A", "OV", "C", "M[EA]", "instructions",
-             "cycles", "MULs", "DIVs", "shifts", "executed"]
+    counters = ["instructions", "cycles", "MULs", "DIVs", "shifts"]
+    names = (["P", "L", "T", "X1", "X2", "E", "A", "OV", "C", "M[EA]", *counters, "executed"]
+             + [f"profile {name}" for name in counters]
+             + [f"events {name}" for name in semantics.EVENTS])
     diff = ", ".join(f"{name} {o:X} (expected {e:X})" for name, o, e in zip(names, ours, expected)
                      if o != e)
     regs = " ".join(f"{name}={int(v):04X}" for name, v in zip(REGISTERS, case[REGS:REGS + 8]))
