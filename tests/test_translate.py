@@ -2,7 +2,8 @@
 docs/speed.md#translator: "without changing a single result"): translated flights leave the machine
 exactly as the interpreters do - random frame programs with inputs, handlers, faults and budgets
 that end inside a block, every instruction's arithmetic over many operands, self-modifying code,
-slices that end mid-flight, and the KSS flights themselves."""
+slices that end mid-flight, and the KSS flights themselves; with a per-address profile, the same
+``profile`` and ``events`` too."""
 from __future__ import annotations
 
 import numpy as np
@@ -33,6 +34,8 @@ def translated(tmp_path, monkeypatch):
 
 
 def flown(program, how, inputs, words, records, ranges, budget, setup=None, translate_after=0):
+    """(error, recorded, counts per range, handler calls, snapshot, profile, events) of the
+    flight flown ``how``; the profile and events are None for a machine without them."""
     log = []
     m = machine_with(program, log, translate_after)
     if setup:
@@ -42,7 +45,7 @@ def flown(program, how, inputs, words, records, ranges, budget, setup=None, tran
         how = "fast"
     error, recorded, counts = fly(m, how, CODE + len(program), inputs, words, records, ranges,
                                   budget)
-    return error, recorded, counts, log, m.snapshot()
+    return error, recorded, counts, log, m.snapshot(), m.profile, m.events
 
 
 def interpreted(*args):
@@ -52,6 +55,10 @@ def interpreted(*args):
 
 def assert_same(ours, theirs):
     assert ours[0] == theirs[0] and ours[3] == theirs[3] and ours[4] == theirs[4]
+    for k in (5, 6):                    # the profile and events: both absent or equal
+        assert (ours[k] is None) == (theirs[k] is None)
+        if theirs[k] is not None:
+            np.testing.assert_array_equal(ours[k], theirs[k])
     if theirs[0] is None:
         np.testing.assert_array_equal(ours[1], theirs[1])
         if theirs[2] is not None:
@@ -72,6 +79,27 @@ def test_translated_agrees_with_the_reference(program, frames, seed, n_inputs, b
     ranges = {"head": (CODE, CODE + 2)}
     assert_same(flown(program, "translated", inputs, words, records, ranges, budget),
                 flown(program, "reference", inputs, words, records, ranges, budget))
+
+
+@settings(max_examples=60, deadline=None)
+@given(program=st.lists(words_strategy(), min_size=1, max_size=24),
+       frames=st.integers(1, 8), seed=st.integers(0, 2**32 - 1),
+       n_inputs=st.integers(0, 4), budget=st.one_of(st.just(300), st.integers(1, 300)),
+       after=st.sampled_from([0, 0, 1, 37]))
+def test_a_profiled_translation_counts_as_the_interpreters(program, frames, seed, n_inputs,
+                                                           budget, after):
+    """With a per-address profile (``Machine.enable_profile``), translated from the first
+    instruction or from a threshold crossed mid-frame: the profile (every counter of every
+    address) and the events (``semantics.EVENTS``) as on the reference (``cpu.py``) and the
+    compiled interpreter, and everything else as without it."""
+    rng = np.random.default_rng(seed)
+    inputs = rng.choice(np.arange(DATA, DATA + 16), n_inputs, replace=False)
+    words = rng.integers(0, 0x10000, (frames, n_inputs), dtype=np.uint16)
+    flight = (inputs, words, np.arange(DATA, DATA + 4), {"head": (CODE, CODE + 2)}, budget,
+              Machine.enable_profile)
+    ours = flown(program, "translated" if after == 0 else "fast", *flight, translate_after=after)
+    assert_same(ours, flown(program, "reference", *flight))
+    assert_same(ours, interpreted(program, "fast", *flight))
 
 
 class Program:
@@ -182,6 +210,37 @@ def test_every_operation_agrees_with_the_interpreter():
 
 
 @pytest.mark.parametrize("after", [0, 50_000])
+def test_a_profiled_kss_flight_counts_as_the_interpreter(after):
+    """A profiled KSS flight (aileron-step, 30 s: what ``kss747 sweep``, ``timing`` and
+    ``audit`` fly), translated from the start or from a threshold crossed in frame 64: the
+    profile and events of every address (thousands of overflows among them), the counts, the
+    words and the memory as on the compiled interpreter."""
+    from kss747 import harness
+    ours, theirs = (harness.fly("aileron-step", 30.0, profile=True, translate_after=threshold)
+                    for threshold in (after, MAX_BUDGET))
+    assert (ours.interpreter, theirs.interpreter) == ("translated", "fast")
+    assert theirs.events[:, 0].sum() > 1000
+    np.testing.assert_array_equal(ours.profile, theirs.profile)
+    np.testing.assert_array_equal(ours.events, theirs.events)
+    np.testing.assert_array_equal(ours.counts, theirs.counts)
+    np.testing.assert_array_equal(ours.memory, theirs.memory)
+    for name in theirs.words:
+        np.testing.assert_array_equal(ours.words[name], theirs.words[name])
+
+
+def test_a_profiled_kss_flight_counts_as_the_reference():
+    """A profiled KSS flight of 2 s translated from its first instruction: the profile and
+    events as ``cpu.py`` counts them."""
+    from kss747 import harness
+    ours = harness.fly("aileron-step", 2.0, profile=True, translate_after=0)
+    theirs = harness.fly("aileron-step", 2.0, profile=True, fast=False)
+    assert ours.interpreter == "translated" and theirs.events[:, 0].sum() > 0
+    np.testing.assert_array_equal(ours.profile, theirs.profile)
+    np.testing.assert_array_equal(ours.events, theirs.events)
+    np.testing.assert_array_equal(ours.memory, theirs.memory)
+
+
+@pytest.mark.parametrize("after", [0, 50_000])
 def test_the_kss_flight_is_the_interpreters(after):
     """A KSS flight (aileron-step, 30 s), translated from the start or from a threshold
     crossed in frame 64: every frame's words, counts per range and the final memory as on the
@@ -201,12 +260,13 @@ def test_the_kss_flight_is_the_interpreters(after):
        regs=st.lists(st.one_of(st.integers(0, 0xFFFF), EDGE), min_size=7, max_size=7),
        ov=st.integers(0, 1), c=st.integers(0, 1),
        until_offset=st.one_of(st.none(), st.integers(0, 50)),
-       budget=st.one_of(st.none(), st.integers(0, 300)))
+       budget=st.one_of(st.none(), st.integers(0, 300)), profiled=st.booleans())
 def test_machine_run_translated_agrees_with_the_reference(words, at, regs, ov, c,
-                                                         until_offset, budget):
+                                                         until_offset, budget, profiled):
     """``Machine.run(fast=True)`` goes through the translator too (``tiers.drive``):
     stop reason, fault, memory, registers, indicators, counters and handler calls (which
-    change A) as on the reference, with breakpoints and budgets anywhere."""
+    change A) as on the reference, with breakpoints and budgets anywhere; with a profile,
+    its profile and events too."""
     until = None if until_offset is None else (at + until_offset) & 0xFFFF
     results = []
     for fast_path in (False, True):
@@ -216,6 +276,8 @@ def test_machine_run_translated_agrees_with_the_reference(words, at, regs, ov, c
             m.mem[(at + k) % 65536] = w
         m.regs[1:] = regs
         m.p, m.ov, m.c = at, ov, c
+        if profiled:
+            m.enable_profile()
 
         def handler(mach):
             log.append((mach.p, int(mach.regs[isa.A])))
@@ -226,7 +288,8 @@ def test_machine_run_translated_agrees_with_the_reference(words, at, regs, ov, c
                                   fast=fast_path), None
         except MachineFault as fault:
             reason, error = None, (fault.p, fault.word, fault.text, fault.reason)
-        results.append((reason, error, log, m.snapshot()))
+        results.append((reason, error, log, m.snapshot(),
+                        None if m.profile is None else (m.profile.tobytes(), m.events.tobytes())))
     assert results[0] == results[1]
 
 
@@ -303,7 +366,7 @@ def test_discovery_cuts_blocks_where_the_machine_can_enter():
 
 def test_the_tier_is_the_machines_own_count(monkeypatch):
     """A machine runs translated once it has executed its ``translate_after`` instructions,
-    and never with a per-address profile or less than 64K words; an interpreted call stops at
+    with a per-address profile too, never with less than 64K words; an interpreted call stops at
     the threshold (the caller goes on translated). The policy is the machine's own: another
     machine keeps the default, and a bad value is refused."""
     m = Machine(translate_after=1000)
@@ -329,10 +392,31 @@ def test_the_tier_is_the_machines_own_count(monkeypatch):
             Machine(translate_after=bad)
     assert m.translate_after == 1500
     m.enable_profile()
-    assert not tiers.translates(m)
+    assert tiers.translates(m)
     small = Machine(memory_words=4096)
     small.counts[0] = 10**6
     assert not tiers.translates(small)
+
+
+def test_a_profiled_translation_is_other_code(tmp_path, monkeypatch):
+    """The same code flown without, then with, then again without a profile: the profiled
+    flight is its own translation (another key, another object file in the cache), which
+    counts as the interpreter does, and the unprofiled one is taken again as it was."""
+    program = [page0(isa.OP_LDA, DATA), page0(isa.OP_ADD, DATA + 1), isa.shift_word("SALS", 3),
+               page0(isa.OP_STA, DATA + 2), isa.RESET_OV_WORD]
+    monkeypatch.setattr(translate, "_TRANSLATIONS", type(translate._TRANSLATIONS)())
+    monkeypatch.setattr(translate, "_LAST", type(translate._LAST)())
+    words = (np.arange(6, dtype=np.uint16) * 0x2F01).reshape(6, 1)
+    flight = (np.array([DATA]), words, [DATA + 2], None, 100)
+    plain = flown(program, "translated", *flight)
+    objects = sorted(tmp_path.glob("blocks-*.o"))
+    assert len(objects) == 1 and plain[5] is None
+    profiled = flown(program, "translated", *flight, Machine.enable_profile)
+    assert len(sorted(tmp_path.glob("blocks-*.o"))) == 2 and len(translate._TRANSLATIONS) == 2
+    assert profiled[6][:, 0].sum() > 0
+    assert_same(profiled, interpreted(program, "fast", *flight, Machine.enable_profile))
+    assert_same(flown(program, "translated", *flight), plain)
+    assert len(translate._TRANSLATIONS) == 2
 
 
 def test_code_rewritten_between_flights_is_seen():
