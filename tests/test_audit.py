@@ -23,6 +23,7 @@ from kss747.cli import main
 from kss747.dec_constants import patched_image
 from sigma2 import Machine, semantics, tiers
 from sigma2.frames import run_frames
+from sigma2.state import MAX_BUDGET
 
 PLANT = (("KP2", -0.49),)
 """KP2 (MAINMN1 line 360, the pitch washout's position gain) with its sign turned: theta_hp
@@ -36,12 +37,14 @@ def kss747(*args):
     return CliRunner().invoke(main, ["audit", *args])
 
 
-def _window(image, scenario: str, first: int, last: int, fast: bool) -> Machine:
+def _window(image, scenario: str, first: int, last: int, fast: bool,
+            translate_after: int = 0) -> Machine:
     """A machine that flew ``scenario``'s frames 0..first-1 unprofiled (fast), then first..last-1
-    profiled on the reference (``fast=False``) or the compiled interpreter."""
+    profiled on the reference (``fast=False``) or the fast path (translated from its first
+    instruction, or after ``translate_after``)."""
     addresses, words = harness.input_words(scenario, last * 0.05)
     record = harness.symbol_addresses(V.RECORDED, image)
-    m = Machine(translate_after=0)
+    m = Machine(translate_after=translate_after)
     m.mem[:] = image.memory
     frame = (harness.FRAME_START, harness.FRAME_END)
     if first:
@@ -54,17 +57,19 @@ def _window(image, scenario: str, first: int, last: int, fast: bool) -> Machine:
 @pytest.mark.parametrize("scenario, plant, first, last", [("aileron-step", (), 0, 40),
                                                           ("liftoff", PLANT, 150, 190)])
 def test_every_counting_engine_counts_the_same_events_per_address(scenario, plant, first, last):
-    """semantics.execute_counted is the one statement: cpu.py and the profiled compiled loop
-    count the same OV and shift-loss events at every address (the planted window holds every
-    kind: low-word carries, CP comparisons, value overflows, shift losses). The translator
-    never runs a profiled machine (tiers: a profile keeps it interpreted), so it need not
-    count."""
+    """semantics.execute_counted is the one statement: cpu.py, the profiled compiled loop and
+    the profiled translated code count the same OV and shift-loss events at every address (the
+    planted window holds every kind: low-word carries, CP comparisons, value overflows, shift
+    losses)."""
     image = patched_image(plant)
     fast = _window(image, scenario, first, last, True)
-    assert not tiers.translates(fast)          # translate_after=0, and still interpreted
+    assert tiers.ran_translated(fast)
+    interpreted = _window(image, scenario, first, last, True, MAX_BUDGET)
+    assert not tiers.translates(interpreted)
     reference = _window(image, scenario, first, last, False)
-    np.testing.assert_array_equal(fast.events, reference.events)
-    np.testing.assert_array_equal(fast.profile, reference.profile)
+    for engine in (fast, interpreted):
+        np.testing.assert_array_equal(engine.events, reference.events)
+        np.testing.assert_array_equal(engine.profile, reference.profile)
     assert fast.events.shape[1] == semantics.N_EVENTS
     kinds = {ov.event_kind(image.memory, int(a)) for a in np.flatnonzero(fast.events[:, 0])}
     assert len(np.flatnonzero(fast.events[:, 0])) >= 20

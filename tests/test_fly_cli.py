@@ -296,7 +296,8 @@ def test_a_cold_flight_cache_prints_no_jsbsim_banner_under_clirunner(tmp_path, m
 def test_the_summary_names_the_engines_that_flew():
     """A flight past the machine's default ``translate_after`` instructions
     (``sigma2.machine.DEFAULT_TRANSLATE_AFTER``; 600 s: 28e6) goes on translated, and says
-    so; 30 s (1.4e6) stays on the fast interpreter, unless its own policy translates it."""
+    so, with a per-address profile too; 30 s (1.4e6) stays on the fast interpreter, unless its
+    own policy translates it."""
     from kss747 import harness
     from sigma2.machine import DEFAULT_TRANSLATE_AFTER
     short = harness.fly("aileron-step", 30.0)
@@ -305,7 +306,7 @@ def test_the_summary_names_the_engines_that_flew():
     long = harness.fly("aileron-step", 600.0)
     assert long.interpreter == "translated"
     assert long.counts[..., 0].sum() > DEFAULT_TRANSLATE_AFTER
-    assert harness.fly("aileron-step", 600.0, profile=True).interpreter == "fast"
+    assert harness.fly("aileron-step", 600.0, profile=True).interpreter == "translated"
     result = CliRunner().invoke(main, ["fly", "--scenario", "aileron-step", "--seconds", "600"])
     assert result.exit_code == 0
     assert "12000 x 50 ms = 600 s, fast interpreter, then translated" in result.output
