@@ -27,8 +27,9 @@ instruction as it runs into its address's rows of the machine's ``profile`` (the
 events), as the profiled interpreter does; an unprofiled one never touches them.
 
 Nothing here computes what an instruction does: each instruction is a call of its handler's
-``semantics.execute`` from the kernel library (``kernels.py``, compiled by numba from the
-source the interpreters run), with its word, its static address and P_instr + 1 as constants,
+``semantics.execute_counted`` from the kernel library (``kernels.py``, compiled by numba from
+the source the interpreters run; its events 0 in an unprofiled module), with its word, its
+static address and P_instr + 1 as constants,
 and its operand address through the library's ``alu.direct_base`` / ``alu.post_index``. LLVM
 inlines them and folds the constants; what this module writes is the block structure: operand
 loads and stores, the checks that keep blocks exact, the counts, the transfers.
@@ -263,9 +264,10 @@ class _Blocks:
         return f.b.call(k.post_index, [ea, w, f.get("x1")])
 
     def _execute(self, q: int, d: Fields, ea: ir.Value, shift_slot: int | None) -> ir.Value:
-        """One instruction: its handler's ``semantics.execute`` (its operand word loaded
-        first, its result stored after); the P it leaves (P_instr + 1 unless it transfers).
-        An indexed shift counts its positions to ``shift_slot``."""
+        """One instruction: its handler's ``semantics.execute_counted`` (its operand word
+        loaded first, its result stored after); the P it leaves (P_instr + 1 unless it
+        transfers). An indexed shift counts its positions to ``shift_slot``; a profiled
+        module counts the instruction per address (``_profile``)."""
         f, b = self.f, self.f.b
         ew = f.load(ea) if d.reads else _c(0)
         out = b.call(self.kernels.execute[d.handler],

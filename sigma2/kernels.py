@@ -1,4 +1,4 @@
-"""The translator's kernel library: ``semantics.execute`` and ``alu.py``'s address kernels,
+"""The translator's kernel library: ``semantics.execute_counted`` and ``alu.py``'s address kernels,
 compiled by numba to LLVM IR, for the translated code to call and LLVM to inline.
 
 The block translator writes no arithmetic of its own: ``codegen.py`` calls these functions

@@ -12,7 +12,8 @@ one (``fast.py``) work on the very same storage:
   counts by instruction address (per-range time accounting, ``timing.range_microseconds``);
 - ``events``: None, or with the profile int64[memory_words, N_EVENTS]: by instruction address,
   the instructions whose own result set OV and the shifts that lost significant bits
-  (``semantics.EVENTS``, counted by the reference and the compiled interpreter alike).
+  (``semantics.EVENTS``, counted by the reference, the compiled interpreter and the translated
+  code alike).
 
 These are the raw arrays, under numpy's rules (``m.regs[7] = 70000`` raises, but a float is
 truncated and a numpy integer of another type wraps). The methods and properties check their

@@ -21,9 +21,10 @@ instruction, the word to store at EA (for the classes in ``STORES``) and the shi
 (counted for the timing model). All are ints (words 0..FFFF, indicators 0/1).
 
 ``execute_counted`` is the same function with a twelfth result, ``events``: the bits of
-``EVENTS`` that the instruction raised, what a per-address profile counts (``Machine.events``).
-``execute`` is it with ``events`` dropped, so the engines that do not count (the unprofiled
-loop, the translated code) compile the events away.
+``EVENTS`` that the instruction raised, what a per-address profile counts (``Machine.events``;
+the profiled loop and the profiled translated code count them from it). ``execute`` is it with
+``events`` dropped, so the engines that do not count (the unprofiled loop and translated code)
+compile the events away.
 """
 from __future__ import annotations
 
