@@ -2,8 +2,8 @@
 listing line (``kss747 audit``; docs/fixed-point-audit.md).
 
 ``audit(scenario, seconds)`` flies the scenario with the per-address profile
-(``harness.fly(profile=True)``: the compiled interpreter, which counts ``Machine.events`` as
-the reference interpreter does) and returns an ``Audit``:
+(``harness.fly(profile=True)``: the compiled engines, interpreter and translated code, count
+``Machine.events`` as the reference interpreter does) and returns an ``Audit``:
 
 - ``headroom``: every variable's largest share of full scale (``headroom.py``);
 - ``overflow``: every address that set OV, at its listing line, classified (``overflow.py``);

@@ -92,7 +92,7 @@ def headline(a: Audit) -> str:
 def text(a: Audit) -> str:
     """The three tables, headed by the scenario and the headline."""
     head = [(f"kss747 audit: scenario {a.scenario}, {a.frames} frames x 50 ms = "
-            f"{a.frames * FRAME_S:g} s (profiled on the {a.interpreter} interpreter)")]
+            f"{a.frames * FRAME_S:g} s (profiled, {a.interpreter} engine)")]
     if a.params:
         head.append(f"parameters      : {scenario_params.assigned(a.params)}")
     worst = hr.tightest(a.headroom)
