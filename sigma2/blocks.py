@@ -121,8 +121,7 @@ def discover(code: Code, start: int, until: int, slot_of: np.ndarray,
             if q + 1 < MEMORY and slot_of[q + 1] != slot_of[q]:
                 leaders.add(q + 1)
             q += 1
-    left_out = volatile | store_targets(reach)
-    leaders.update(q + 1 for q in left_out if q in reach)
+    left_out = volatile | store_targets(reach)      # a gap: the next word starts a block
     blocks: list[list[int]] = []
     block: list[int] = []
     for q in sorted(reach):
