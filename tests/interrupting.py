@@ -17,10 +17,12 @@ import psutil
 
 from kss747 import cli
 
+TESTS = os.path.dirname(os.path.abspath(__file__))
 TESTS_ON_PATH = {"PYTHONPATH": os.pathsep.join(
-    [os.path.dirname(os.path.abspath(__file__)), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    [os.path.dirname(TESTS), TESTS, *filter(None, [os.environ.get("PYTHONPATH")])])}
 """A child's environment in which this directory's helper modules (``blocking_flyers``) can be
-imported, by the child and by the worker processes it starts."""
+imported, by the child and by the worker processes it starts; the repository is on it too, or
+``tests/kss747`` would be imported as an empty ``kss747`` (tests/test_layout.py)."""
 PATIENCE_S = 300          # start-up and the first runs on a loaded machine: a hang guard
 EXIT_S = 300              # from SIGINT to the exit: a hang guard only (60 s tripped once at
                           # load 6); how prompt the exit is: tools/bench/ctrl_c.py (< 2 s)

@@ -41,3 +41,19 @@ def test_the_rule_sees_a_misplaced_module(tmp_path):
     (tmp_path / "tests/test_c.py").write_text("")
     (tmp_path / "tests/test_docs.py").write_text("")
     assert sorted(misplaced(tmp_path)) == ["kss747/nowhere/test_b.py", "test_c.py"]
+
+
+def test_the_mirrored_folders_do_not_shadow_the_packages():
+    """``tests/kss747/aircraft`` has no ``__init__.py``: were it found before the package (a
+    plain ``pytest`` puts ``tests/`` on the path, and an editable install's finder comes after
+    the path), ``kss747.aircraft`` would be an empty namespace package. pyproject's
+    ``pythonpath = ["."]`` puts the repository first; every mirrored package must be its own."""
+    import importlib
+    tests = ROOT / "tests"
+    folders = {p.parent.relative_to(tests) for p in tests.rglob("test_*.py")}
+    packages = {folder.parts[:n] for folder in folders if folder.parts
+                and folder.parts[0] not in NOT_TESTS for n in range(1, len(folder.parts) + 1)}
+    assert packages
+    for parts in sorted(packages):
+        module = importlib.import_module(".".join(parts))
+        assert module.__file__ == str(ROOT.joinpath(*parts, "__init__.py")), parts
