@@ -19,7 +19,7 @@ def scenarios() -> dict[str, Scenario]:
     return {**FLOWN, **KINEMATIC}
 
 
-def names() -> list[str]:
+def scenario_names() -> list[str]:
     """The scenario names ``get`` accepts."""
     return list(scenarios())
 
@@ -36,7 +36,7 @@ def get(name_or_path: str) -> Scenario:
     if name_or_path.lower().endswith((".csv", ".npz")) or (
             "\0" not in name_or_path and os.path.exists(name_or_path)):
         return file_scenario(name_or_path)
-    raise ScenarioError(f"unknown scenario {name_or_path!r}; known: {', '.join(names())} "
+    raise ScenarioError(f"unknown scenario {name_or_path!r}; known: {', '.join(scenario_names())} "
                         "(or a .csv / .npz file)")
 
 

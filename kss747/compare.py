@@ -59,8 +59,8 @@ def emulator_words(recorded: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 def emulate(words: Mapping[str, np.ndarray], image=None) -> dict[str, np.ndarray]:
     """Fly the linked image on any input words (symbol -> uint16 per frame, as
-    ``reference.run`` reads them; no range check: the wrap demonstration writes words the
-    harness refuses) with the harness's frame protocol (``harness.fly_words``);
+    ``reference.run_as_programmed`` reads them; no range check: the wrap demonstration writes
+    words the harness refuses) with the harness's frame protocol (``harness.fly_words``);
     ``emulator_words`` of every recorded word (``variables.RECORDED``)."""
     image = image or harness.build_image()
     ref.input_fractions(words)                                  # all there, one length
@@ -159,9 +159,9 @@ def compare_words(name: str, words: Mapping[str, np.ndarray], image=None,
     ``emulate(words, image)``."""
     image = image or harness.build_image()
     k = dec_constants.program_constants(image.memory, image.symbols)
-    programmed = ref.run(words, k)
+    programmed = ref.run_as_programmed(words, k)
     emulator = emulate(words, image) if emulator is None else emulator
-    written = washout.run(*written_inputs(words))
+    written = washout.run_as_written(*written_inputs(words))
     bound = bounds(programmed, k, looky_error_lsb())
     rows = {}
     for n in ref.VARIABLES:

@@ -1,5 +1,6 @@
 """``kss747 compare``'s reports of a comparison: every scenario (``compare_all``), JSON
-(``as_json``), text (``table``) and the worst cases drawn (``plot``)."""
+(``comparison_json``), text (``scenario_table``) and the worst cases drawn
+(``plot_comparison``)."""
 from __future__ import annotations
 
 from typing import Mapping
@@ -18,7 +19,7 @@ def compare_all(names, seconds: float = DEFAULT_SECONDS) -> dict[str, ScenarioCo
     return {n: compare_scenario(catalog.get(n), seconds) for n in names}
 
 
-def as_json(results: Mapping[str, ScenarioComparison]) -> dict:
+def comparison_json(results: Mapping[str, ScenarioComparison]) -> dict:
     """``{"ok", "scenarios": {NAME: {"outputs": {SYMBOL: {...}}, "states": {...},
     "perceived_motion": {...} or None, "cue_errors": {...} or None}}, "params": {NAME:
     {PARAMETER: value}}}`` (``perception.Assessment.as_json``, ``cues.cue_errors``; ``params``:
@@ -39,7 +40,7 @@ def _g(x: float | None) -> str:
     return "-" if x is None else f"{x:.3g}"
 
 
-def table(c: ScenarioComparison) -> str:
+def scenario_table(c: ScenarioComparison) -> str:
     """One scenario as text: a line per variable, outputs first."""
     head = (f"{'symbol':<9} {'role':<6} {'max LSB':>8} {'rms LSB':>8} {'bound':>8} "
             f"{'max SI':>10} {'unit':<8} {'prog-writ SI':>12}  within")
@@ -60,7 +61,7 @@ def table(c: ScenarioComparison) -> str:
                 f"{c.cue_errors[f'{prefix}{stem}_peak_{unit}']:.3g}"
                 for stem, _, unit in CUES))
     if c.perceived is not None:
-        lines += ["", perception.table(c.perceived, c.name)]
+        lines += ["", perception.perceived_table(c.perceived, c.name)]
     return "\n".join(lines)
 
 
@@ -73,7 +74,7 @@ def worst(c: ScenarioComparison, count: int = 3) -> list[Row]:
     return out[:count]
 
 
-def plot(c: ScenarioComparison, path=None, count: int = 3, symbols=None, *, write=None,
+def plot_comparison(c: ScenarioComparison, path=None, count: int = 3, symbols=None, *, write=None,
          window=None):
     """The worst ``count`` variables of ``c`` (or the named ``symbols``): emulator,
     as-programmed, as-written in SI, and emulator - as-programmed in LSB against its bound,

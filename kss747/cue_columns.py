@@ -69,7 +69,7 @@ def _list(value, key: str, fail) -> list:
     return value
 
 
-def names(options: tuple) -> list[str]:
+def column_names(options: tuple) -> list[str]:
     """The columns ``options`` add, in order."""
     p, pairs = options
     cols = []

@@ -98,14 +98,14 @@ def departures(scenarios, seconds: float = DEFAULT_SECONDS) -> dict[str, dict[st
         name = scenario.name
         words = scenario_words(scenario, seconds)
         si, flags = written_inputs(words)
-        report = washout.run(si, flags)
+        report = washout.run_as_written(si, flags)
         for key, _, fields in DEPARTURES:
             one = dataclasses.replace(washout.REPORT,
                                       **{f: getattr(every, f) for f in fields})
-            note(key, name, washout.run(si, flags, one), report)
-        p1, p2 = (ref.run(words, c) for c in (k, k2))
+            note(key, name, washout.run_as_written(si, flags, one), report)
+        p1, p2 = (ref.run_as_programmed(words, c) for c in (k, k2))
         si1, si2 = ({c: p.si(c) for c in COMMANDS} for p in (p1, p2))
-        note("order", name, si2, washout.run(si, flags, every))
+        note("order", name, si2, washout.run_as_written(si, flags, every))
         note("constants", name, si1, si2)
         note("total", name, si1, report)
     return out

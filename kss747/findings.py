@@ -50,7 +50,7 @@ def lateral_cue(seconds: float = 60.0) -> dict[str, tuple[float, float]]:
     si, flags = compare.written_inputs(words)
     image = harness.build_image()
     every = departures.program_choices(dec_constants.table2_constants(image.memory, image.symbols))
-    written = washout.run(si, flags)
+    written = washout.run_as_written(si, flags)
     out = {"program (emulator)": _cue(harness.fly("aileron-step", seconds).si, ROLL_WINDOW),
            "as written": _cue(written, ROLL_WINDOW)}
     for label, field, value in (("as written, KY1 alone", "y_error_gain", None),
@@ -63,7 +63,7 @@ def lateral_cue(seconds: float = 60.0) -> dict[str, tuple[float, float]]:
         else:
             v = getattr(every, field) if value is None else value
             choices = dataclasses.replace(washout.REPORT, **{field: v})
-        out[label] = _cue(washout.run(si, flags, choices), ROLL_WINDOW)
+        out[label] = _cue(washout.run_as_written(si, flags, choices), ROLL_WINDOW)
     still = dict(written, MXMDD=np.zeros_like(written["MXMDD"]),
                  MYMDD=np.zeros_like(written["MYMDD"]), MZMDD=np.zeros_like(written["MZMDD"]))
     out["as written: the tilt alone"] = _cue(still, ROLL_WINDOW)
@@ -90,8 +90,8 @@ def dead_zone(seconds: float = 3600.0) -> dict[str, float]:
     stay on the stop (s)."""
     words = dead_zone_words()
     f = harness.fly("aileron-step", seconds)
-    w = washout.run(*compare.written_inputs(compare.scenario_words(catalog.get("aileron-step"),
-                                                                   seconds)))
+    words = compare.scenario_words(catalog.get("aileron-step"), seconds)
+    w = washout.run_as_written(*compare.written_inputs(words))
     out = {"stop_words": float(words), "stop_deg": words * V.VARIABLES["MPITCHSM"].lsb * DEG}
     for name in ("MPITCHSM", "MROLLSM", "MPITCHC", "MROLLC"):
         out[f"{name}_emulator_deg"] = float(f.si[name][-1] * DEG)
@@ -116,8 +116,8 @@ def return_to_ground_attitudes(seconds: float = 120.0, at: float = 60.0) -> dict
     f = harness.fly(name, seconds)
     words = compare.scenario_words(catalog.get(name), seconds)
     image = harness.build_image()
-    p = ref.run(words, dec_constants.program_constants(image.memory, image.symbols))
-    w = washout.run(*compare.written_inputs(words))
+    p = ref.run_as_programmed(words, dec_constants.program_constants(image.memory, image.symbols))
+    w = washout.run_as_written(*compare.written_inputs(words))
     k = int(round(at / FRAME_S))
     out = {"release_s": release * FRAME_S}
     out.update({f"{s}_at_release_deg": float(f.si[s][release] * DEG) for s in RTG_STATES})

@@ -27,7 +27,7 @@ def _cut(line: str) -> str:
     return line if len(line) <= WIDTH else line[:WIDTH - 3] + "..."
 
 
-def text(summary: Summary) -> str:
+def summary_text(summary: Summary) -> str:
     """The title, then one ``name: value`` line per row; at most ``MAX_LINES`` lines."""
     title, rows = summary
     lines = [f"<{title}>"] + [f"  {name:16s}: {value}" for name, value in rows]
@@ -48,7 +48,7 @@ def summarised(summary: Callable[[Any], Summary]):
     """Class decorator: ``__repr__`` (``text``) and ``_repr_html_`` (``html_table``) of
     ``summary(obj)``; put it above ``@dataclass``, whose own repr it replaces."""
     def decorate(cls):
-        cls.__repr__ = lambda self: text(summary(self))
+        cls.__repr__ = lambda self: summary_text(summary(self))
         cls._repr_html_ = lambda self: html_table(summary(self))
         return cls
     return decorate

@@ -77,7 +77,7 @@ def fidelity(result: OmctResult) -> dict:
                        "could not be sourced"}
 
 
-def as_json(result: OmctResult) -> dict:
+def omct_json(result: OmctResult) -> dict:
     """``{"tests": {"<n>": {"name", "input", "output", "frequencies_rad_s", "emulated":
     {"gain", "phase_deg"}, "achieved": {...}, "as_programmed": {...}, "as_written": {...},
     ...}}, ...}``."""
@@ -108,7 +108,7 @@ def _cell(r, k: int) -> str:
     return f"{r.gain[k]:9.4g} {r.phase_deg[k]:7.1f}"
 
 
-def table(result: OmctResult, n: int) -> str:
+def omct_table(result: OmctResult, n: int) -> str:
     """One test as text: per frequency the gain and phase of each model and of the analytic
     as-written prediction, and the quantisation change (emulated / as-programmed)."""
     t = TESTS[n]
@@ -141,9 +141,9 @@ def table(result: OmctResult, n: int) -> str:
     return "\n".join(lines)
 
 
-def text(result: OmctResult) -> str:
+def omct_text(result: OmctResult) -> str:
     """Every test's table, then the fidelity numbers at 1 rad/s."""
-    parts = [table(result, n) for n in result.responses]
+    parts = [omct_table(result, n) for n in result.responses]
     fid = fidelity(result)
     if fid["channels"]:
         lines = [f"gain and phase distortion at {fid['omega_rad_s']:g} rad/s (Sinacori/Schroeder "
@@ -162,7 +162,7 @@ def plot_paths(directory: str, tests) -> dict[int, str]:
     return {n: str(Path(directory) / f"omct-test-{n}.png") for n in tests}
 
 
-def plot(result: OmctResult, paths: dict[int, str], write=None) -> None:
+def bode_plots(result: OmctResult, paths: dict[int, str], write=None) -> None:
     """A Bode plot per test (``kss747.plots.plot_bode``): the four models, the analytic
     as-written response at 20 Hz and the report's continuous transfer functions; each file
     by ``write(path, data)`` if given (a command's ``OutputSet.write``)."""

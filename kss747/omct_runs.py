@@ -152,7 +152,7 @@ def emulated(sc: S.Scenario, p: OmctRun, image=None) -> tuple[cues.Cues, cues.Cu
 def written(sc: S.Scenario, p: OmctRun) -> cues.Cues:
     """The cab cues of the as-written model on the motion's exact SI inputs."""
     history = sc.history(p.seconds)
-    return cues.cab(washout.run(history.si, history.discretes))
+    return cues.cab(washout.run_as_written(history.si, history.discretes))
 
 
 def programmed(word_sets: list[np.ndarray], image=None) -> list[cues.Cues]:

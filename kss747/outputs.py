@@ -29,7 +29,7 @@ def _output_errors() -> Iterator[None]:
         raise OutputError(str(exc)) from None
 
 
-class OutputSet(outputs.OutputSet):
+class CommandOutputs(outputs.OutputSet):
     """``sigma2.outputs.OutputSet`` raising ``OutputError``s (``protected``: e.g.
     ``kss747.inputs.program_files()``)."""
 
@@ -48,7 +48,7 @@ class OutputSet(outputs.OutputSet):
             super().commit()
 
 
-def check_output(path: str | Path) -> None:
+def check_writable(path: str | Path) -> None:
     """Refuse ``path`` (OutputError) if ``write_file`` could not write it."""
     with _output_errors():
         outputs.check_output(str(path))

@@ -173,7 +173,7 @@ def assess(flight, name: str = DEFAULT_SET) -> Assessment:
     return Assessment(name, air, sim, false_cues(air, sim), cab.source)
 
 
-def table(a: Assessment, scenario: str) -> str:
+def perceived_table(a: Assessment, scenario: str) -> str:
     """One flight's perceived-motion section of ``kss747 compare``."""
     j = a.as_json()
     lines = [f"perceived motion, scenario {scenario} ({a.name} vestibular models, simulator: "

@@ -18,7 +18,7 @@ import numpy as np
 
 from kss747 import channels, checks
 from kss747.errors import Kss747ArgumentError, OutputError, PlotError
-from kss747.outputs import check_output, write_file
+from kss747.outputs import check_writable, write_file
 from sigma2.text import printable
 
 
@@ -59,7 +59,7 @@ def check_plot(path: str | Path) -> str:
     format."""
     fmt = figure_format(path)
     try:
-        check_output(path)
+        check_writable(path)
     except OutputError as exc:
         raise PlotError(str(exc)) from None
     return fmt

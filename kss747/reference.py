@@ -416,7 +416,7 @@ def input_fractions(words: Mapping[str, np.ndarray]) -> tuple[dict, int]:
     return cols, lengths.pop()
 
 
-def run(words: Mapping[str, np.ndarray], constants: Mapping[str, float]) -> ModelRun:
+def run_as_programmed(words: Mapping[str, np.ndarray], constants: Mapping[str, float]) -> ModelRun:
     """Fly the as-programmed model on input words (symbol -> uint16 per frame) with
     ``program_constants`` or ``table2_constants``; every variable recorded at each frame end."""
     cols, frames = input_fractions(words)

@@ -141,7 +141,7 @@ def _hold(on_ground: np.ndarray, frames: int, at_start: bool) -> np.ndarray:
     return hold
 
 
-def run(si: Mapping[str, np.ndarray], discretes: Mapping[str, np.ndarray],
+def run_as_written(si: Mapping[str, np.ndarray], discretes: Mapping[str, np.ndarray],
         choices: Choices = REPORT, params: Mapping | None = None) -> dict[str, np.ndarray]:
     """The as-written model on SI inputs (``kss747.scenarios.INPUT_SYMBOLS`` units: F/W in g,
     cos/sin, rad/s, rad/s^2, BUMPS in m) and the discrete inputs (``on_ground``, ``freeze``,

@@ -94,7 +94,7 @@ PREPARE = {isa.KIND_MEMORY: prepare_memory, isa.KIND_JUMP: prepare_jump,
 
 
 # ------------------------------------------------------------------ the step
-def execute(m: MachineState, handler: int, word: int, ea: int) -> tuple[int, int]:
+def _execute(m: MachineState, handler: int, word: int, ea: int) -> tuple[int, int]:
     """``semantics.execute_counted`` on the machine's registers (P already P_instr + 1), its
     store written; returns the shift positions (for the timing model) and the events (for a
     profile, ``semantics.EVENTS``)."""
@@ -126,7 +126,7 @@ def step(m: MachineState) -> StepCost:
         handler(m)
         positions = events = 0
     else:
-        positions, events = execute(m, handler, word, ea)
+        positions, events = _execute(m, handler, word, ea)
     cost = (1, instruction_cycles(dec), dec.op == isa.OP_MUL, dec.op == isa.OP_DIV, positions)
     m.counts += cost
     if m.profile is not None:

@@ -30,7 +30,7 @@ class UnreadableSource(SourceError):
 
 class UntrustedCache(SourceError):
     """A cache directory that this user cannot trust (another user's, or one others can
-    write): ``sigma2.files.cache_directory`` refuses it, and the cache is not used."""
+    write): ``sigma2.files.private_directory`` refuses it, and the cache is not used."""
 
 
 class SettingError(Sigma2Error):

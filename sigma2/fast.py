@@ -257,6 +257,6 @@ LOOPS = (_compiled_loop(False), _compiled_loop(True))
 """The loop without and with the profile (``Machine.enable_profile``)."""
 
 
-def run(m: MachineState, job, slice_size: int = SLICE) -> int:
+def run_interpreted(m: MachineState, job, slice_size: int = SLICE) -> int:
     """One compiled call (``LOOPS``) of ``job`` on machine ``m``: its status (``job.py``)."""
     return LOOPS[m.profile is not None](job, slice_size)

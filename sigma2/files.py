@@ -138,7 +138,7 @@ def distrust(st: os.stat_result) -> str | None:
     return None
 
 
-def cache_directory(path: str) -> str:
+def private_directory(path: str) -> str:
     """The real path of the cache directory ``path``, made first where it is missing (each
     missing level with ``CACHE_DIRECTORY_MODE``). An ``UntrustedCache`` if it is not a
     directory of this user's that no one else can write (``distrust``): the cache must not be

@@ -44,7 +44,7 @@ def execute_name(handler: int, counted: bool) -> str:
     return f"sigma2_execute_{'counted_' if counted else ''}{handler}"
 
 
-def names() -> tuple[str, ...]:
+def library_functions() -> tuple[str, ...]:
     """The library's functions."""
     return tuple(execute_name(h, counted) for counted in (False, True)
                  for h in semantics.HANDLERS) + (DIRECT_BASE, POST_INDEX)
@@ -144,13 +144,13 @@ def ir_text() -> str:
     linked = llvm.parse_assembly(str(module))
     for library in libraries:
         linked.link_in(llvm.parse_assembly(library))
-    _internalise(linked, frozenset(names()))
+    _internalise(linked, frozenset(library_functions()))
     optimise(linked, target_machine())
     return str(linked)
 
 
-def link(module: llvm.ModuleRef, text: str) -> None:
+def link_library(module: llvm.ModuleRef, text: str) -> None:
     """Link the library (``text``: ``ir_text``) into ``module``, to be inlined."""
     module.link_in(llvm.parse_assembly(text))
     _internalise(module, frozenset(f.name for f in module.functions
-                                   if not f.is_declaration and f.name not in names()))
+                                   if not f.is_declaration and f.name not in library_functions()))

@@ -1,15 +1,16 @@
 """The fast path: which compiled engine runs a machine, and the one loop that drives them.
 
-A machine runs in the compiled interpreter (``fast.run``) until it has executed
-``m.translate_after`` instructions (its tier policy: ``Machine(translate_after=...)``, by default
-``machine.DEFAULT_TRANSLATE_AFTER``), then in translated code (``translate.run``). Both tiers
-leave the machine exactly alike (``tests/sigma2/test_translate.py``), so the choice is one of speed
-only: a short run would spend more on translating (milliseconds with the code's object file on
-disk, about a second to compile the KSS code the first time) than it saves, a long one gains
-about 8x. The count is the machine's own (``Counter.INSTRUCTIONS``: a flight flown in chunks,
-or runs one after the other, warm the same machine); machines of less than 64K words stay in
-the interpreter. A machine with a per-address profile runs translated code that counts per
-address too (``codegen.generate(profiled=True)``), to the same ``profile`` and ``events``.
+A machine runs in the compiled interpreter (``fast.run_interpreted``) until it has executed
+``m.translate_after`` instructions (its tier policy: ``Machine(translate_after=...)``, by
+default ``machine.DEFAULT_TRANSLATE_AFTER``), then in translated code
+(``translate.run_translated``). Both tiers leave the machine exactly alike
+(``tests/sigma2/test_translate.py``), so the choice is one of speed only: a short run would
+spend more on translating (milliseconds with the code's object file on disk, about a second to
+compile the KSS code the first time) than it saves, a long one gains about 8x. The count is the
+machine's own (``Counter.INSTRUCTIONS``: a flight flown in chunks, or runs one after the other,
+warm the same machine); machines of less than 64K words stay in the interpreter. A machine with
+a per-address profile runs translated code that counts per address too
+(``codegen.generate(profiled=True)``), to the same ``profile`` and ``events``.
 
 ``drive`` is the one driver of both ``Machine.run(fast=True)`` and ``run_frames(fast=True)``:
 compiled calls of a ``job.Job`` in slices, Python executing what they hand back.
@@ -46,10 +47,10 @@ def call(m: MachineState, job: Job, slice_size: int | None = None) -> int:
     any slice)."""
     slice_size = fast.SLICE if slice_size is None else slice_size
     if translates(m):
-        return translate.run(m, job, slice_size)
+        return translate.run_translated(m, job, slice_size)
     if _eligible(m):
         slice_size = min(slice_size, m.translate_after - int(m.counts[Counter.INSTRUCTIONS]))
-    return fast.run(m, job, slice_size)
+    return fast.run_interpreted(m, job, slice_size)
 
 
 def drive(m: MachineState, job: Job, check: Callable[[], None]) -> int:

@@ -106,11 +106,11 @@ def cache_limit() -> int:
 
 
 def _kept_directory() -> str | None:
-    """The translation cache (``files.cache_directory`` of ``cache_directory()``), or None:
+    """The translation cache (``files.private_directory`` of ``cache_directory()``), or None:
     no home directory, or a directory that cannot be made or is not private (a
     ``CacheWarning`` says so)."""
     try:
-        return files.cache_directory(str(cache_directory()))
+        return files.private_directory(str(cache_directory()))
     except RuntimeError:                # no home directory (Path.home): nowhere to keep it
         return None
     except SourceError as exc:
@@ -170,7 +170,7 @@ def _object_code(key: bytes, ir_text: Callable[[], str], tm) -> bytes:
         module = llvm.parse_assembly(ir_text())
         library = _kept(f"kernels-{_stamp(b'kernels', tm)}.ll",
                         lambda: kernels.ir_text().encode())
-        kernels.link(module, library.decode())
+        kernels.link_library(module, library.decode())
         kernels.optimise(module, tm)
         return tm.emit_object(module)
 
@@ -410,10 +410,10 @@ def _fly(job, tables, slice_size, profiled):
     return status
 
 
-def run(m: MachineState, job: layout.Job, slice_size: int = fast.SLICE) -> int:
-    """As ``fast.run`` (a job, its status) on a 64K machine, through the blocks of the code at
-    the job's start (at P if it has none), translated to count per address if ``m`` has a
-    profile."""
+def run_translated(m: MachineState, job: layout.Job, slice_size: int = fast.SLICE) -> int:
+    """As ``fast.run_interpreted`` (a job, its status) on a 64K machine, through the blocks of
+    the code at the job's start (at P if it has none), translated to count per address if ``m``
+    has a profile."""
     control = job.control
     profiled = m.profile is not None
     tr = translation(m.mem, int(control[START]), int(control[UNTIL]), job.slot_of,

@@ -3,4 +3,4 @@
 from kss747.aircraft import variant
 
 if __name__ == "__main__":
-    variant.main()
+    variant.write_variant()

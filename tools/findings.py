@@ -21,8 +21,8 @@ def main() -> None:
         print(f"  {key:32s} {value:+.4g}")
     if "--plot" in sys.argv:
         c = compare.compare_scenario(catalog.get("aileron-step"), 3600.0)
-        compare_report.plot(c, "docs/compare-washout-stop.png", symbols=["MPITCHSM", "MROLLSM",
-                                                                  "MPITCHC", "MROLLC"])
+        compare_report.plot_comparison(c, "docs/compare-washout-stop.png",
+                                       symbols=["MPITCHSM", "MROLLSM", "MPITCHC", "MROLLC"])
         print("written docs/compare-washout-stop.png")
 
 

@@ -18,7 +18,7 @@ def main() -> None:
     print("| scenario | axis | x_m RMS | error RMS | tolerance | without lead | command - x_ref "
           "| gain, delay | without lead: gain, delay |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for name in catalog.names():
+    for name in catalog.scenario_names():
         flight = harness.fly(name, 60.0)
         linear = int(LL.linear_frames(flight.achieved.limits, flight.discretes["freeze"]).sum())
         for axis, r in LL.check_against_theory(flight, looky).items():

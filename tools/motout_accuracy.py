@@ -18,7 +18,7 @@ def main() -> None:
     print(f"LOOKY's error against the exact sine and cosine: {looky:.3f} steps")
     print("| scenario | transformed: max | bound | limited: max | bound | frames limited |")
     print("|---|---|---|---|---|---|")
-    for name in catalog.names():
+    for name in catalog.scenario_names():
         f = harness.fly(name, 60.0)
         block = np.stack([f.words[s] for s in V.MOTION_BLOCK], axis=1)
         legs = [np.stack([V.signed_words(f.words[n]) for n in names], axis=1)

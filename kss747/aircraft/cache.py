@@ -98,13 +98,13 @@ def size_limit() -> int:
 
 
 def directory() -> str | None:
-    """The cache directory, made private if it is missing (``files.cache_directory``), or None
+    """The cache directory, made private if it is missing (``files.private_directory``), or None
     if it is not private to this user (a ``CacheWarning`` says so: the flight is not kept);
     ``OutputError`` if it cannot be made or the limit is no size (``size_limit``): both before
     anything is flown."""
     size_limit()
     try:
-        return files.cache_directory(str(cache_dir()))
+        return files.private_directory(str(cache_dir()))
     except UntrustedCache as exc:
         warnings.warn(f"{exc}; flights are flown and not kept", CacheWarning)
         return None

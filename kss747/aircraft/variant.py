@@ -100,7 +100,7 @@ def texts() -> dict[Path, str]:
             DATA / NAME / "Systems" / "kss747-recorder.xml": recorder.sums_xml()}
 
 
-def main() -> None:
+def write_variant() -> None:
     for path, text in texts().items():
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text)

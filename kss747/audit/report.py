@@ -1,4 +1,4 @@
-"""The audit as text (``text``), as JSON (``as_json``) and as the annotated listing
+"""The audit as text (``audit_text``), as JSON (``audit_json``) and as the annotated listing
 (``listing``): what ``kss747 audit`` prints and writes."""
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ TOP = 25
 NOTE_WIDTH = 22
 
 
-def as_json(a: Audit, seconds: float) -> dict:
+def audit_json(a: Audit, seconds: float) -> dict:
     """``{"scenario", "seconds", "frames", "interpreter", "params", "totals", "headroom":
     {SYMBOL: {...}}, "overflow": [{...}], "quantisation": {SYMBOL: {...}}, "rules"}``: every
     variable and every address that set OV (``Headroom`` / ``Overflow`` / ``Quantisation``
@@ -89,7 +89,7 @@ def headline(a: Audit) -> str:
     return f"VALUE OVERFLOWS : {sum(o.count for o in found)} at {len(found)} address(es): {where}"
 
 
-def text(a: Audit) -> str:
+def audit_text(a: Audit) -> str:
     """The three tables, headed by the scenario and the headline."""
     head = [(f"kss747 audit: scenario {a.scenario}, {a.frames} frames x 50 ms = "
             f"{a.frames * FRAME_S:g} s (profiled, {a.interpreter} engine)")]

@@ -31,7 +31,7 @@ class Commands(click.Group):
     anywhere in a command ends it with one line on stderr, ``interrupted (Ctrl-C): kss747 CMD
     stopped[; what it kept]``, and exit status 130; no traceback, no click ``Aborted!``. A
     command that keeps something (``sweep``: the finished runs) says so in its
-    ``KeyboardInterrupt``'s message. A caller in the same process (``main([...])``, tests) gets
+    ``KeyboardInterrupt``'s message. A caller in the same process (``cli([...])``, tests) gets
     its own SIGINT handler back when ``main`` returns."""
 
     def main(self, args=None, *more, **kwargs):
@@ -55,7 +55,7 @@ class Commands(click.Group):
 @click.group(cls=Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="sigma2-kss747", prog_name="kss747")
 @click.pass_context
-def main(ctx: click.Context) -> None:
+def cli(ctx: click.Context) -> None:
     """The 1975 KLM KSS Boeing 747 main motion simulation on the sigma2 emulator."""
     one_line_warnings()          # a refused cache: one line on stderr
     ctx.with_resource(notices.listen(notices.to_terminal))   # "compiling the emulator"
@@ -63,4 +63,4 @@ def main(ctx: click.Context) -> None:
 for _command in (fly.fly_cmd, platform.platform_cmd, view.view_cmd, timing.timing_cmd,
                  compare.compare_cmd, audit.audit_cmd, sweep.sweep_cmd, omct.omct_cmd,
                  cache.cache_cmd):
-    main.add_command(_command)
+    cli.add_command(_command)

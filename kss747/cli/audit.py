@@ -41,7 +41,7 @@ def audit_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool,
         result = audit.audit(chosen, seconds)
         if listing_path:
             files.write(listing_path, report.annotated_listing(result, harness.build_image()))
-        echo_for(files)(json.dumps(report.as_json(result, seconds), indent=1) if as_json
-                        else report.text(result))
+        echo_for(files)(json.dumps(report.audit_json(result, seconds), indent=1) if as_json
+                        else report.audit_text(result))
         files.commit()
     note_written(listing_path, what="annotated listing written to")

@@ -13,7 +13,7 @@ from kss747 import scenario_params
 from kss747.aircraft.progress import reporting
 from kss747.errors import Kss747Error, ParameterError
 from kss747.inputs import program_files
-from kss747.outputs import OutputSet
+from kss747.outputs import CommandOutputs
 from kss747.scenarios import MAX_SECONDS
 from sigma2.errors import Sigma2Error, UsageError
 from sigma2.options import Span
@@ -61,16 +61,16 @@ def shows_aircraft_progress(command):
     return wrapper
 
 
-def outputs(paths: dict[str, str | None], inputs=()) -> OutputSet:
+def outputs(paths: dict[str, str | None], inputs=()) -> CommandOutputs:
     """Before anything runs, the command's ``OutputSet`` (``kss747.outputs``): every output
     path can be written, is none of ``inputs`` and no file of the program
     (``kss747.inputs.program_files``), and is named once."""
     if not any(p not in (None, "-") for p in paths.values()):
-        return OutputSet(paths, inputs)              # no file: no program files to look up
-    return OutputSet(paths, inputs, program_files())
+        return CommandOutputs(paths, inputs)              # no file: no program files to look up
+    return CommandOutputs(paths, inputs, program_files())
 
 
-def echo_for(out: OutputSet):
+def echo_for(out: CommandOutputs):
     """``click.echo`` for the command's own text, names that are not text shown escaped
     (``sigma2.text.printable``); on stderr when an output is standard output (``-``,
     ``/dev/stdout``: standard output holds that file alone)."""

@@ -46,7 +46,7 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
         raise click.BadParameter("a parameter is of one scenario: name it (--scenario NAME; "
                                  "kss747 fly --list shows each one's)", ctx=ctx,
                                  param_hint="'--param'")
-    names = catalog.names() if scenario == "all" else [scenario]
+    names = catalog.scenario_names() if scenario == "all" else [scenario]
     scenarios = [configured(ctx, catalog.get(n), params) for n in names]
     if departures:
         if as_json or plot_dir:
@@ -70,12 +70,12 @@ def compare_cmd(ctx: click.Context, scenario: str, seconds: float, as_json: bool
                        f"({'within its bounds' if results[s.name].ok else 'NOT within'})",
                        err=True)
         for name, path in paths.items():
-            compare_report.plot(results[name], path, write=files.write, window=span)
+            compare_report.plot_comparison(results[name], path, write=files.write, window=span)
         say = echo_for(files)
         if as_json:
-            say(json.dumps(compare_report.as_json(results), indent=1))
+            say(json.dumps(compare_report.comparison_json(results), indent=1))
         else:
-            say("\n\n".join(compare_report.table(c) for c in results.values()))
+            say("\n\n".join(compare_report.scenario_table(c) for c in results.values()))
             bad = [n for n, c in results.items() if not c.ok]
             say(f"\n{len(results)} scenario(s), {sum(len(c.t) for c in results.values())} "
                 f"frames: " + (f"NOT within the bounds: {', '.join(bad)}" if bad else

@@ -31,10 +31,10 @@ def omct_cmd(tests: tuple[int, ...], as_json: bool, plot_dir: str | None, scale:
             raise click.ClickException(f"{plot_dir}: no such directory (for --plot)")
         paths = omct_report.plot_paths(plot_dir, numbers)
     with outputs({f"--plot (test {n})": path for n, path in paths.items()}) as files:
-        result = omct.run(numbers, scale)
-        omct_report.plot(result, paths, write=files.write)
+        result = omct.measure_responses(numbers, scale)
+        omct_report.bode_plots(result, paths, write=files.write)
         say = echo_for(files)
-        say(json.dumps(omct_report.as_json(result), indent=1) if as_json
-            else omct_report.text(result))
+        say(json.dumps(omct_report.omct_json(result), indent=1) if as_json
+            else omct_report.omct_text(result))
         files.commit()
     note_written(*paths.values(), what="plot written to")

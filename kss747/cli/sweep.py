@@ -7,7 +7,7 @@ import click
 
 from kss747 import catalog, sweep
 from kss747.cli.common import fails_cleanly, outputs
-from kss747.outputs import OutputSet
+from kss747.outputs import CommandOutputs
 from sigma2.options import Count
 
 
@@ -58,7 +58,7 @@ def sweep_cmd(spec: str, out: str | None, address: str | None, workers: int | No
                "wall-hour", err=True)
 
 
-def _put_table(sweep, files: OutputSet, out: str | None, table) -> None:
+def _put_table(sweep, files: CommandOutputs, out: str | None, table) -> None:
     """Write the table through the command's outputs and put it in place (``commit``)."""
     if files.to_stdout:
         files.write(out or "-", sweep.table_csv(table))
@@ -67,5 +67,5 @@ def _put_table(sweep, files: OutputSet, out: str | None, table) -> None:
     files.commit()
 
 
-def _table_place(files: OutputSet, out: str | None) -> str:
+def _table_place(files: CommandOutputs, out: str | None) -> str:
     return "written to standard output" if files.to_stdout else f"written to {out}"

@@ -124,7 +124,7 @@ def parameters(run: Run, spec: Spec) -> dict[str, Any]:
 def make_table(spec: Spec, results: Mapping[int, Mapping[str, Any]]) -> Table:
     """The table of ``results`` (run index -> ``fly_run`` row), in run order; a run without a
     result is a row of ``NOT_FLOWN``."""
-    columns = parameter_columns(spec) + METRIC_COLUMNS + cue_columns.names(spec.cues)
+    columns = parameter_columns(spec) + METRIC_COLUMNS + cue_columns.column_names(spec.cues)
     rows = []
     for run in spec.runs:
         cells = {**parameters(run, spec), **results.get(run.index, NOT_FLOWN)}

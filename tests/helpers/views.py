@@ -7,11 +7,11 @@ from click.testing import CliRunner
 from kss747 import harness
 from kss747 import platform as pf
 from kss747 import variables as V
-from kss747.cli import main
+from kss747.cli import cli
 
 
 def view(*args):
-    return CliRunner().invoke(main, ["view", *args])
+    return CliRunner().invoke(cli, ["view", *args])
 
 
 def saved_flight(path, scenario="aileron-step", seconds=20.0, achieved_motion=False):

@@ -8,13 +8,13 @@ import pytest
 from click.testing import CliRunner
 
 from kss747 import harness, motout
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.cues import cue_errors
 from kss747.sweep import stroke_used
 
 
 def fly(*args):
-    result = CliRunner().invoke(main, ["fly", *args])
+    result = CliRunner().invoke(cli, ["fly", *args])
     assert result.exit_code == 0, result.output
     return result.output
 

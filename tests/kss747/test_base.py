@@ -112,7 +112,7 @@ COMMANDS_OUTSIDE = ("touchdown", "liftoff", "return-to-ground")
 """The named scenarios whose commanded legs (float transform) leave the stroke."""
 
 
-@pytest.mark.parametrize("name", catalog.names())
+@pytest.mark.parametrize("name", catalog.scenario_names())
 def test_no_achieved_leg_leaves_its_stroke(name):
     """docs/motion-base.md#achieved: in every named scenario, flown or kinematic, every achieved leg
     stays within the stroke without touching an end stop, also where the float transform of

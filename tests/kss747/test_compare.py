@@ -11,7 +11,7 @@ from click.testing import CliRunner
 
 from kss747 import catalog, compare, compare_bounds, cues, dec_constants, departures
 from kss747 import reference as ref
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.harness import build_image
 
 SECONDS = 30.0
@@ -23,7 +23,7 @@ def k():
     return dec_constants.program_constants(image.memory, image.symbols)
 
 
-@pytest.fixture(scope="module", params=catalog.names())
+@pytest.fixture(scope="module", params=catalog.scenario_names())
 def result(request):
     return compare.compare_scenario(catalog.get(request.param), SECONDS)
 
@@ -72,7 +72,7 @@ def test_a_wrong_constant_is_caught(k):
     memory[image.symbols["KXU1"]] += 10
     bad = dataclasses.replace(image, memory=memory)
     words = compare.scenario_words(catalog.get("surge-step"), SECONDS)
-    run = ref.run(words, k)
+    run = ref.run_as_programmed(words, k)
     machine = compare.emulate(words, bad)
     bound = compare.bounds(run, k, compare.looky_error_lsb())
     assert np.max(np.abs(machine["UWD"] - run.lsb("UWD"))) > bound["UWD"]
@@ -85,7 +85,7 @@ def test_json_object():
     docs/motion-base.md#achieved), and its "cue_errors": of the achieved cab motion and, prefixed
     cmd_, of the commanded one (cues.cue_errors); docs/fly.md#scenario-parameters the scenarios'
     "params"."""
-    r = CliRunner().invoke(main, ["compare", "--scenario", "surge-step", "--seconds", "5",
+    r = CliRunner().invoke(cli, ["compare", "--scenario", "surge-step", "--seconds", "5",
                                   "--json"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)                 # (stderr: a progress line per scenario)
@@ -107,7 +107,7 @@ def test_json_object():
 
 
 def test_table_and_plot(tmp_path):
-    r = CliRunner().invoke(main, ["compare", "--scenario", "aileron-step", "--seconds", "5",
+    r = CliRunner().invoke(cli, ["compare", "--scenario", "aileron-step", "--seconds", "5",
                                   "--plot", str(tmp_path)])
     assert r.exit_code == 0, r.output
     assert "scenario aileron-step: 100 frames, all within their bounds" in r.output
@@ -117,9 +117,9 @@ def test_table_and_plot(tmp_path):
 
 def test_bad_arguments_are_one_message(tmp_path):
     runner = CliRunner()
-    r = runner.invoke(main, ["compare", "--scenario", "no-such"])
+    r = runner.invoke(cli, ["compare", "--scenario", "no-such"])
     assert r.exit_code == 1 and "unknown scenario" in r.output and "Traceback" not in r.output
-    r = runner.invoke(main, ["compare", "--scenario", "rest", "--plot", str(tmp_path / "x")])
+    r = runner.invoke(cli, ["compare", "--scenario", "rest", "--plot", str(tmp_path / "x")])
     assert r.exit_code == 1 and "no such directory" in r.output
 
 
@@ -154,8 +154,8 @@ def test_departures_account_for_the_difference(name):
     image = build_image()
     k2 = dec_constants.table2_constants(image.memory, image.symbols)
     words = compare.scenario_words(catalog.get(name), SECONDS)
-    written = washout.run(*compare.written_inputs(words), departures.program_choices(k2))
-    programmed = ref.run(words, k2)
+    written = washout.run_as_written(*compare.written_inputs(words), departures.program_choices(k2))
+    programmed = ref.run_as_programmed(words, k2)
     for c in departures.COMMANDS:
         p = programmed.values[c] * variables.VARIABLES[c].scale
         if np.max(np.abs(p)) > 0:
@@ -165,7 +165,7 @@ def test_departures_account_for_the_difference(name):
 def test_departures_table():
     """kss747 compare --departures: a Markdown row per departure and residual; in liftoff (a
     rotation, no roll) KX1 moves the surge command and nothing moves the roll command."""
-    r = CliRunner().invoke(main, ["compare", "--departures", "--scenario", "liftoff",
+    r = CliRunner().invoke(cli, ["compare", "--departures", "--scenario", "liftoff",
                                   "--seconds", "20"])
     assert r.exit_code == 0, r.output
     lines = r.output.strip().splitlines()

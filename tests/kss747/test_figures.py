@@ -12,7 +12,7 @@ from click.testing import CliRunner
 from matplotlib.figure import Figure
 
 from kss747 import channels, flight_plots, harness, plots
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.platform import AXES
 
 DEG = 180 / math.pi
@@ -149,7 +149,7 @@ def test_every_plotted_channel_has_one_name():
     ("0.5", "is not T0:T1"),
 ])
 def test_a_bad_window_is_a_located_usage_error(window, message, tmp_path):
-    r = CliRunner().invoke(main, ["fly", "--scenario", "rest", "--seconds", "1", "--plot",
+    r = CliRunner().invoke(cli, ["fly", "--scenario", "rest", "--seconds", "1", "--plot",
                                   str(tmp_path / "p.png"), "--window", window])
     assert r.exit_code == 2 and "'--window'" in r.output and message in r.output, r.output
     assert "Traceback" not in r.output and not (tmp_path / "p.png").exists()
@@ -158,13 +158,13 @@ def test_a_bad_window_is_a_located_usage_error(window, message, tmp_path):
 @pytest.mark.parametrize("command", [["fly", "--seconds", "1"], ["compare", "--scenario",
                                                                    "rest", "--seconds", "1"]])
 def test_a_window_without_a_plot_is_refused(command):
-    r = CliRunner().invoke(main, [*command, "--window", "0:1"])
+    r = CliRunner().invoke(cli, [*command, "--window", "0:1"])
     assert r.exit_code == 2 and "give --plot too" in r.output
 
 
 def test_fly_draws_the_window_and_the_fig1_layout(tmp_path):
     path = tmp_path / "f.png"
-    r = CliRunner().invoke(main, ["fly", "--scenario", "aileron-step", "--seconds", "3",
+    r = CliRunner().invoke(cli, ["fly", "--scenario", "aileron-step", "--seconds", "3",
                                   "--plot", str(path), "--window", "0.5:2", "--layout",
                                   "fig1"])
     assert r.exit_code == 0, r.output

@@ -13,7 +13,7 @@ from click.testing import CliRunner
 
 from kss747 import compare, flight_plots, harness, kinematic_scenarios, notebook, omct
 from kss747 import timing_report as tr
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.errors import MissingExtraError
 from kss747.platform import AXES
 from sigma2.timing import DEFAULT_TIMING
@@ -23,7 +23,7 @@ from sigma2.timing import DEFAULT_TIMING
 def saved(tmp_path_factory):
     """aileron-step (with the aircraft's channels) flown 3 s and saved both ways."""
     d = tmp_path_factory.mktemp("saved")
-    r = CliRunner().invoke(main, ["fly", "--scenario", "aileron-step", "--seconds", "3",
+    r = CliRunner().invoke(cli, ["fly", "--scenario", "aileron-step", "--seconds", "3",
                                   "--out", str(d / "f.npz"), "--csv", str(d / "f.csv")])
     assert r.exit_code == 0, r.output
     return d
@@ -32,7 +32,7 @@ def saved(tmp_path_factory):
 @pytest.mark.parametrize("name", ["f.npz", "f.csv"])
 def test_a_saved_flight_flies_again_to_the_same_words(saved, name):
     again = saved / f"again-{name}.npz"
-    r = CliRunner().invoke(main, ["fly", "--scenario", str(saved / name), "--out", str(again)])
+    r = CliRunner().invoke(cli, ["fly", "--scenario", str(saved / name), "--out", str(again)])
     assert r.exit_code == 0, r.output
     first, second = np.load(saved / "f.npz"), np.load(again)
     words = [k for k in first.files if k.startswith("words_")] + ["input_words",
@@ -70,7 +70,7 @@ def test_a_file_with_in_columns_and_an_unknown_input_is_still_refused(tmp_path, 
     lines = (saved / "f.csv").read_text().splitlines()
     lines[2] = lines[2].replace(",in_MFXWB,", ",in_NOPE,")            # the header row
     (tmp_path / "bad.csv").write_text("\n".join(lines))
-    r = CliRunner().invoke(main, ["fly", "--scenario", str(tmp_path / "bad.csv")])
+    r = CliRunner().invoke(cli, ["fly", "--scenario", str(tmp_path / "bad.csv")])
     assert r.exit_code == 1 and "bad.csv:3: unknown column NOPE" in r.output, r.output
 
 

@@ -37,7 +37,7 @@ def frame(t: float) -> int:
 
 # ---------------------------------------------------------------- both interpreters, 10^4 frames
 
-@pytest.mark.parametrize("name", catalog.names())
+@pytest.mark.parametrize("name", catalog.scenario_names())
 def test_every_scenario_flies_1e4_frames_and_both_interpreters_agree(name):
     """docs/harness.md#fly: every named scenario runs 10^4 frames through the frame runner; the
     reference interpreter (on the first REFERENCE_FRAMES frames, for CI time) leaves memory,

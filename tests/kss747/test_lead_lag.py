@@ -10,7 +10,7 @@ from kss747 import base, catalog, compare, harness
 from kss747 import lead_lag as LL
 
 ACT = base.actuator()
-LINEAR = [n for n in catalog.names() if n != "rest"]
+LINEAR = [n for n in catalog.scenario_names() if n != "rest"]
 """Every named scenario with a motion (rest has none)."""
 ROUGH = ("turbulence",)
 """Motion with power above 3 rad/s, where the lead over-compensates the held lag (up to 1.20

@@ -28,7 +28,7 @@ def looky():
     return compare.looky_error_lsb()
 
 
-@pytest.mark.parametrize("name", catalog.names())
+@pytest.mark.parametrize("name", catalog.scenario_names())
 def test_every_named_scenario_is_within_the_bound(name, looky):
     """Every frame and leg, transformed (MLEGR) and limited (MLEG, where limits act the
     limited reference is compared), within the derived bound, and the bound under 1 mm."""

@@ -154,7 +154,7 @@ def test_kss747_fly_refuses_a_bad_npz_in_one_line(tmp_path, case):
     EOFError behind ``Aborted!``)."""
     path = tmp_path / "bad.npz"
     path.write_bytes(BAD[case][0]())
-    result = CliRunner().invoke(cli.main, ["fly", "--scenario", str(path)])
+    result = CliRunner().invoke(cli.cli, ["fly", "--scenario", str(path)])
     assert result.exit_code == 1
     assert result.output.startswith(f"Error: {path}: not a readable NPZ file: ")
     assert result.output.count("\n") == 1 and "Traceback" not in result.output

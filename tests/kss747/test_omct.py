@@ -11,7 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 from kss747 import cues, lead_lag, omct, omct_analytic
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.frame import FRAME_S
 
 
@@ -90,7 +90,7 @@ def test_measured_as_written_omct_is_the_analytic_prediction(scale):
     transients (below 1e-6 in the exactly linear yaw and heave chains). At scale 1 (a up to
     0.1 rad, the cab's tilt for 1 m/s^2) that is up to 2 %; at scale 0.1 it is 100 times
     less, which is what shows the match is not a coincidence of amplitude."""
-    result = omct.run(scale=scale, models=("as_written",))
+    result = omct.measure_responses(scale=scale, models=("as_written",))
     w = np.array(result.frequencies)
     for n, test in omct.TESTS.items():
         measured = result.responses[n]["as_written"].h
@@ -122,7 +122,7 @@ def test_achieved_omct_is_section_12s_theory_of_the_base():
     backward-difference lead over the lag and the hold), 68 deg behind it at 15.85 rad/s in the
     rates."""
     w = (0.251, 1.0, 3.981, 6.31, 15.849)
-    r = omct.run((1, 2, 4), frequencies=w, models=("emulated", "achieved"))
+    r = omct.measure_responses((1, 2, 4), frequencies=w, models=("emulated", "achieved"))
     for n, kind in ((1, "rate"), (2, "rate"), (4, "force")):
         ratio = r.responses[n]["achieved"].h / r.responses[n]["emulated"].h
         d = ratio / lead_lag.cab_response(w, kind)
@@ -135,7 +135,7 @@ def test_achieved_omct_is_section_12s_theory_of_the_base():
 
 @pytest.fixture(scope="module")
 def pitch_json():
-    out = CliRunner().invoke(main, ["omct", "--test", "1", "--json"])
+    out = CliRunner().invoke(cli, ["omct", "--test", "1", "--json"])
     assert out.exit_code == 0, out.output
     return json.loads(out.output)
 
@@ -160,7 +160,7 @@ def test_omct_json_holds_the_four_models_of_a_test(pitch_json):
     (["omct", "--test", "1", "--plot", "/nonexistent/dir"], 1, "no such directory"),
 ])
 def test_omct_refuses_bad_options(args, status, message):
-    out = CliRunner().invoke(main, args)
+    out = CliRunner().invoke(cli, args)
     assert out.exit_code == status and message in out.output
     assert "Traceback" not in out.output
 
@@ -172,7 +172,7 @@ def test_readme_excerpt_is_the_commands_output(tmp_path):
     readme = (Path(__file__).resolve().parents[2] / "docs" / "cues.md").read_text(encoding="utf-8")
     start = readme.index("test 2: roll: aircraft p (rad/s)")
     excerpt = readme[start:readme.index("```", start)].rstrip("\n")
-    out = CliRunner().invoke(main, ["omct", "--test", "2", "--plot", str(tmp_path)])
+    out = CliRunner().invoke(cli, ["omct", "--test", "2", "--plot", str(tmp_path)])
     assert out.exit_code == 0, out.output
     assert excerpt in out.output
     assert (tmp_path / "omct-test-2.png").stat().st_size > 10_000

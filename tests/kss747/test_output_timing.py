@@ -9,7 +9,7 @@ from click.testing import CliRunner
 
 from kss747 import harness, output_timing, timing_text
 from kss747 import timing_report as tr
-from kss747.cli import main
+from kss747.cli import cli
 from sigma2.state import Counter
 from sigma2.timing import DEFAULT_TIMING
 
@@ -42,7 +42,7 @@ def test_the_split_adds_up_to_the_frame(freeze_report):
 
 
 def test_timing_json_lists_motout_per_frame_and_the_gap():
-    result = CliRunner().invoke(main, ["timing", "--scenario", "aileron-step", "--seconds", "3",
+    result = CliRunner().invoke(cli, ["timing", "--scenario", "aileron-step", "--seconds", "3",
                                        "--json"])
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)

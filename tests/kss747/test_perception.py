@@ -10,7 +10,7 @@ from click.testing import CliRunner
 from scipy import signal
 
 from kss747 import cues, harness, perception
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.frame import FRAME_S
 from kss747.variables import G
 
@@ -96,13 +96,13 @@ def test_cues_are_the_cabs_achieved_motion_commanded_beside():
 
 
 def test_compare_json_lists_false_cues_per_scenario():
-    r = CliRunner().invoke(main, ["compare", "--scenario", "aileron-step", "--seconds", "10",
+    r = CliRunner().invoke(cli, ["compare", "--scenario", "aileron-step", "--seconds", "10",
                                   "--json"])
     assert r.exit_code == 0, r.output
     p = json.loads(r.stdout)["scenarios"]["aileron-step"]["perceived_motion"]
     assert p["vestibular_set"] == perception.DEFAULT_SET
     assert set(p["axes"]) == set(perception.AXES)
     assert any(f["axis"] == "fy" for f in p["false_cues"])
-    text = CliRunner().invoke(main, ["compare", "--scenario", "aileron-step", "--seconds", "10"])
+    text = CliRunner().invoke(cli, ["compare", "--scenario", "aileron-step", "--seconds", "10"])
     assert "perceived motion, scenario aileron-step" in text.output
     assert "false cue fy:" in text.output

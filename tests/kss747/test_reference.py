@@ -74,7 +74,7 @@ def _per_frame(words, image) -> dict[str, np.ndarray]:
 
 @pytest.fixture(scope="module")
 def tracked(manoeuvre, image, k):
-    return ref.run(manoeuvre, k), _per_frame(manoeuvre, image)
+    return ref.run_as_programmed(manoeuvre, k), _per_frame(manoeuvre, image)
 
 
 def test_emulate_is_the_frame_protocol(manoeuvre, image, tracked):
@@ -131,7 +131,7 @@ def test_hold_lasts_21_frames_at_both_transitions_and_at_start_on_ground(k):
     LTCNDT starts 0, so a run that starts on the ground holds at once."""
     vbog = np.full(300, 0xFFFF, dtype=np.int64)
     vbog[100:200] = 0
-    run = ref.run(_words(300, VBOG=vbog), k)
+    run = ref.run_as_programmed(_words(300, VBOG=vbog), k)
     held = run.values["STOPFLAG"] < 0
     for start in (0, 100, 200):
         assert held[start:start + 21].all() and not held[start + 21]
@@ -142,7 +142,8 @@ def test_freeze_holds_everything(k):
     """Part 1 lines 27-30 / Part 2 lines 25-30: ACTFLG04 & 0880 makes both programs exit."""
     flags = np.zeros(FRAMES, dtype=np.int64)
     flags[150:250] = 0x0080
-    run = ref.run(_words(MFXWB=_pulse(1, 20, 0.1), VRRD=_pulse(2, 3, 0.05), ACTFLG04=flags), k)
+    run = ref.run_as_programmed(
+        _words(MFXWB=_pulse(1, 20, 0.1), VRRD=_pulse(2, 3, 0.05), ACTFLG04=flags), k)
     for n in ref.VARIABLES:
         assert np.all(run.values[n][150:250] == run.values[n][149]), n
     assert run.values["MXC"][250] != run.values["MXC"][149]
@@ -153,7 +154,8 @@ def test_return_to_ground_zeroes_the_euler_state(k):
     Euler angles (M/S and L/S)."""
     dis = np.full(FRAMES, 0x0008, dtype=np.int64)
     dis[300] = 0
-    run = ref.run(_words(VRRD=_pulse(2, 3, 0.05), VHRD=_pulse(2, 3, 0.05), DISOP075=dis), k)
+    run = ref.run_as_programmed(
+        _words(VRRD=_pulse(2, 3, 0.05), VHRD=_pulse(2, 3, 0.05), DISOP075=dis), k)
     assert abs(run.values["MROLLSM"][299]) > 1e-3
     for n in ("MPITCHSM", "MROLLSM", "MYAWSM", "MPITCHMD", "MROLLMD", "MYAWMD", "MPITCHSD"):
         assert run.values[n][300] == 0.0, n
@@ -161,17 +163,17 @@ def test_return_to_ground_zeroes_the_euler_state(k):
 
 def test_zero_ground_speed_zeroes_the_accelerations_on_ground(k):
     """Part 1 lines 54-59: on the ground with VVXBP = 0 LOOP2 stores 0 into UBD, VBDM, WBD."""
-    run = ref.run(_words(MFXWB=0.1, MFZWB=-1 / 6, VBOG=0xFFFF, VVXBP=0), k)
+    run = ref.run_as_programmed(_words(MFXWB=0.1, MFZWB=-1 / 6, VBOG=0xFFFF, VVXBP=0), k)
     for n in ("UBD", "VBDM", "WBD"):
         assert np.all(run.values[n] == 0.0)
-    moving = ref.run(_words(MFXWB=0.1, VBOG=0xFFFF), k)
+    moving = ref.run_as_programmed(_words(MFXWB=0.1, VBOG=0xFFFF), k)
     assert np.all(moving.values["UBD"] == moving.values["UWD"])
 
 
 def test_roll_cue_is_half_scale(k):
     """Part 2 lines 47-63: SROLLDD = MROLLDD + BROLLDD and SROLLDM = MROLLDM + BROLLDM add words
     of scale 4 and 2 (2 and 1) rad/s^2 (rad/s): in SI the high-pass part enters halved."""
-    run = ref.run(_words(VRRD=_pulse(2, 3, 0.1)), k)
+    run = ref.run_as_programmed(_words(VRRD=_pulse(2, 3, 0.1)), k)
     v = run.values
     assert np.array_equal(v["SROLLDD"], v["MROLLDD"] + v["BROLLDD"])
     si_sum = v["SROLLDD"] * 2.0                     # SROLLDD at 2 rad/s^2 (kss747.variables)
@@ -184,7 +186,7 @@ def test_missing_input_word_is_a_typed_error(k):
     w = _words()
     del w["VBOG"]
     with pytest.raises(ref.ReferenceError, match="VBOG"):
-        ref.run(w, k)
+        ref.run_as_programmed(w, k)
 
 
 def test_reads_the_words_the_harness_writes():
@@ -208,7 +210,7 @@ def test_the_input_words_are_variables_own():
 
 
 def test_si_values(k):
-    run = ref.run(_words(MFXWB=0.1), k)
+    run = ref.run_as_programmed(_words(MFXWB=0.1), k)
     assert run.si("UWD")[-1] == pytest.approx(0.1 * 1.748 * 9.81, rel=1e-4)    # Appendix A
 
 
@@ -230,7 +232,7 @@ def test_low_words_in_si(k):
     """kss747.variables kind "low": an L/S word is the low half of its pair, so M/S word + L/S
     word / 65536 is the pair's exact value (Part 1 lines 185-191)."""
     from kss747 import variables
-    run = ref.run(_words(MFXWB=_pulse(1, 5, 0.1)), k)
+    run = ref.run_as_programmed(_words(MFXWB=_pulse(1, 5, 0.1)), k)
     for ms, ls in ref.ACCUMULATORS:
         v = variables.VARIABLES[ls]
         assert v.pair == ms

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from kss747 import catalog, harness, kinematic_scenarios, scenario_params
 from kss747.aircraft import FLOWN, turbulence
 from kss747.aircraft.plans import SEED, SEVERITY, TURBULENCE_PARAMETERS
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError, ParameterError
 
 INDENT = " " * 29
@@ -26,7 +26,7 @@ INDENT = " " * 29
 
 
 def run(*args: str):
-    result = CliRunner().invoke(main, list(args))
+    result = CliRunner().invoke(cli, list(args))
     return result.exit_code, result.stdout, result.stderr
 
 
@@ -46,7 +46,7 @@ def test_fly_list_shows_each_scenarios_parameters_with_default_and_values():
         "(turb-type 4)"]
     assert sum("--param" in line for line in lines) == 3       # no other scenario has any
     names = [line.split()[0] for line in lines if not line.startswith(" ")]
-    assert names == catalog.names()
+    assert names == catalog.scenario_names()
 
 
 def test_the_listed_defaults_are_the_ones_flown():

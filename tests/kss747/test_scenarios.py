@@ -210,7 +210,7 @@ def test_file_shorter_than_the_run_is_refused(tmp_path):
 
 
 def test_catalog_names_and_unknown():
-    assert set(KS.KINEMATIC) <= set(catalog.names())
+    assert set(KS.KINEMATIC) <= set(catalog.scenario_names())
     with pytest.raises(S.ScenarioError, match="unknown scenario 'nope'.*aileron-step"):
         catalog.get("nope")
     with pytest.raises(S.ScenarioError, match="seconds"):

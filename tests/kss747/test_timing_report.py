@@ -13,7 +13,7 @@ from click.testing import CliRunner
 
 from kss747 import harness, timing_listing
 from kss747 import timing_report as tr
-from kss747.cli import main
+from kss747.cli import cli
 from sigma2 import Machine
 from sigma2.asm import assemble_file, check
 from sigma2.asm.linker import link
@@ -332,7 +332,7 @@ def test_per_program_split_on_a_real_frame():
 @pytest.fixture(scope="module")
 def liftoff_json():
     """``kss747 timing --json`` on 12 s of the kinematic liftoff (both holds, ground and air)."""
-    result = CliRunner().invoke(main, ["timing", "--scenario", "liftoff", "--seconds", "12",
+    result = CliRunner().invoke(cli, ["timing", "--scenario", "liftoff", "--seconds", "12",
                                        "--json"])
     assert result.exit_code == 0, result.output
     return json.loads(result.output, parse_constant=pytest.fail)       # no NaN / Infinity
@@ -375,7 +375,7 @@ def test_json_carries_the_numbers(liftoff_json):
 
 def test_text_prints_both_tables():
     """kss747 timing prints the Table 3 layout and the Table 4 comparison."""
-    result = CliRunner().invoke(main, ["timing", "--scenario", "rest", "--seconds", "1"])
+    result = CliRunner().invoke(cli, ["timing", "--scenario", "rest", "--seconds", "1"])
     assert result.exit_code == 0, result.output
     out = result.output
     assert "TIMING FOR SYSTEM 'KSS747'" in out and "BAND MAX MIN AVG (IN MSEC)" in out
@@ -390,7 +390,7 @@ def test_text_prints_both_tables():
 def test_listing_written_and_errors_are_one_line(tmp_path):
     """--listing writes the per-line profile whole; bad paths and scenarios: one message."""
     out = tmp_path / "profile.txt"
-    result = CliRunner().invoke(main, ["timing", "--scenario", "rest", "--seconds", "1",
+    result = CliRunner().invoke(cli, ["timing", "--scenario", "rest", "--seconds", "1",
                                        "--listing", str(out)])
     assert result.exit_code == 0, result.output
     text = out.read_text()
@@ -399,7 +399,7 @@ def test_listing_written_and_errors_are_one_line(tmp_path):
             (["--listing", str(tmp_path / "no" / "x.txt")], "does not exist"),
             (["--scenario", "no-such-scenario"], "no-such-scenario"),
             (["--seconds", "0.5"], "0.5")):
-        result = CliRunner().invoke(main, ["timing", *args])
+        result = CliRunner().invoke(cli, ["timing", *args])
         assert result.exit_code != 0 and message in result.output
         assert "Traceback" not in result.output
 
@@ -430,7 +430,7 @@ def test_readme_excerpt_is_what_the_command_prints():
     ``kss747 timing`` (default scenario and duration)."""
     section = (Path(__file__).resolve().parents[2] / "docs" / "timing.md").read_text()
     excerpt = section.split("```\n")[1].split("```")[0]
-    result = CliRunner().invoke(main, ["timing"])
+    result = CliRunner().invoke(cli, ["timing"])
     assert result.exit_code == 0, result.output
     printed = set(result.output.splitlines())
     shown = [line for line in excerpt.splitlines() if line != "..."]
@@ -441,7 +441,7 @@ def test_a_listing_on_standard_output_is_alone_there(tmp_path):
     """Defect: `kss747 timing --listing -` wrote the per-line profile and the report both to
     standard output, one after the other; as for `fly` (docs/reliability.md#outputs), stdout now
     holds the file alone and the report goes to stderr."""
-    result = CliRunner().invoke(main, ["timing", "--scenario", "rest", "--seconds", "0.8",
+    result = CliRunner().invoke(cli, ["timing", "--scenario", "rest", "--seconds", "0.8",
                                        "--listing", "-"])
     assert result.exit_code == 0, result.output
     assert result.stdout.startswith("==== MAINMN1") and "kss747 timing:" not in result.stdout

@@ -98,7 +98,7 @@ def test_sustained_force_becomes_tilt():
     the pitch tilt theta_lp -> A_x / g = 0.1 rad, and the translational cue washes out."""
     n = int(60 / FRAME_S)
     x, d = _inputs(n, MFXWB=0.1)
-    o = W.run(x, d)
+    o = W.run_as_written(x, d)
     assert abs(o["BPITCHM"][-1] - 0.1) < 1e-3
     assert abs(o["BXDD"][-1]) < 1e-3 and abs(o["BXM"][-1]) < 1e-3
     assert np.max(np.abs(np.diff(o["BPITCHM"]))) / FRAME_S < np.radians(3)   # under 3 deg/s
@@ -109,11 +109,11 @@ def test_freeze_holds_every_output():
     n = 200
     x, d = _inputs(n, MFXWB=0.1, VRRD=np.where(np.arange(n) < 40, 0.2, 0.0))
     d["freeze"][100:150] = True
-    o = W.run(x, d)
+    o = W.run_as_written(x, d)
     for name in ("MXC", "MYC", "MZC", "MYAWC", "MPITCHC", "MROLLC"):
         assert np.all(o[name][100:150] == o[name][99])
     x2, d2 = _inputs(n - 50, MFXWB=0.1, VRRD=np.where(np.arange(n - 50) < 40, 0.2, 0.0))
-    o2 = W.run(x2, d2)                       # the same run without the frozen 50 frames
+    o2 = W.run_as_written(x2, d2)                       # the same run without the frozen 50 frames
     assert np.allclose(o["MROLLC"][150:], o2["MROLLC"][100:])
 
 
@@ -122,7 +122,7 @@ def test_return_to_ground_zeroes_euler_angles():
     n = 200
     x, d = _inputs(n, VRRD=np.where(np.arange(n) < 20, 0.5, 0.0))
     d["return_to_ground"][100] = True
-    o = W.run(x, d)
+    o = W.run_as_written(x, d)
     assert abs(o["MROLLSM"][99]) > 1e-3
     for name in ("MPITCHSM", "MROLLSM", "MYAWSM", "MPITCHSD", "MROLLSD", "MYAWSD"):
         assert o[name][100] == 0.0
@@ -134,7 +134,7 @@ def test_ground_transition_holds_longitudinal_filters_one_second():
     n = 200
     x, d = _inputs(n, MFXWB=0.1)
     d["on_ground"][100:] = True
-    o = W.run(x, d)
+    o = W.run_as_written(x, d)
     assert np.all(o["BXDD"][100:120] == o["BXDD"][99])
     assert np.all(o["BPITCHDD"][100:120] == o["BPITCHDD"][99])
     assert o["BPITCHDD"][120] != o["BPITCHDD"][99]

@@ -16,7 +16,7 @@ from click.testing import CliRunner
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kss747.cli import main as kss747_main
+from kss747.cli import cli as kss747_main
 from sigma2.cli import main as sigma2_main
 from sigma2.options import Count, Real, parse_address
 

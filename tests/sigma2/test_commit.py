@@ -13,7 +13,7 @@ import textwrap
 import pytest
 from click.testing import CliRunner
 
-from kss747.cli import main as kss747_main
+from kss747.cli import cli as kss747_main
 from sigma2 import outputs
 from sigma2.cli import main as sigma2_main
 from sigma2.errors import SourceError
@@ -161,7 +161,7 @@ def test_compare_puts_no_plot_in_place_when_one_cannot_be_written(tmp_path, monk
     """`compare --plot DIR` of two scenarios (all, here two kinematic ones): the second plot goes
     to /dev/full, so the first is not replaced either."""
     from kss747 import catalog
-    monkeypatch.setattr(catalog, "names", lambda: ["rest", "heave-step"])
+    monkeypatch.setattr(catalog, "scenario_names", lambda: ["rest", "heave-step"])
     old = olds(tmp_path, "compare-rest.png")
     (tmp_path / "compare-heave-step.png").symlink_to(FULL)
     result = CliRunner().invoke(kss747_main, ["compare", "--seconds", "0.5", "--plot",

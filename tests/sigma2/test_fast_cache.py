@@ -199,9 +199,9 @@ def test_a_flight_cut_into_slices_is_the_same_flight(monkeypatch, slice_size):
 
     whole, whole_m = flight()
     calls = []
-    real = fast.run
+    real = fast.run_interpreted
     monkeypatch.setattr(fast, "SLICE", slice_size)
-    monkeypatch.setattr(fast, "run", lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(fast, "run_interpreted", lambda *a, **k: calls.append(1) or real(*a, **k))
     sliced, sliced_m = flight()
     assert len(calls) >= whole_m.instructions // slice_size
     np.testing.assert_array_equal(whole.recorded, sliced.recorded)

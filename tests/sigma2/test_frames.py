@@ -148,16 +148,18 @@ def test_direct_control_handler_inside_a_frame(fast):
 @pytest.mark.parametrize("after, engine", [(10**12, "fast"), (0, "translate")])
 def test_the_fast_flight_is_one_compiled_call(monkeypatch, tmp_path, after, engine):
     """No Python per frame: no handler, one call of the compiled loop - of the interpreter
-    (``fast.run``), or of the translated code once the machine is past its
+    (``fast.run_interpreted``), or of the translated code once the machine is past its
     ``translate_after`` instructions."""
     from sigma2 import translate
     monkeypatch.setenv("SIGMA2_TRANSLATE_DIR", str(tmp_path))
     calls = []
-    for module in (fast_module, translate):
-        def counted(m, job, *args, real=module.run, name=module.__name__):
+    for module, run in ((fast_module, "run_interpreted"), (translate, "run_translated")):
+        real = getattr(module, run)
+
+        def counted(m, job, *args, real=real, name=module.__name__):
             calls.append((name, job.frame))
             return real(m, job, *args)
-        monkeypatch.setattr(module, "run", counted)
+        monkeypatch.setattr(module, run, counted)
     m = Machine(translate_after=after)
     m.load_words(CODE, [page0(isa.OP_LDA, 0x50), page0(isa.OP_ADD, 0x51),
                         page0(isa.OP_STA, 0x51)])

@@ -9,7 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from kss747 import harness
-from kss747.cli import main
+from kss747.cli import cli
 from sigma2 import notices, translate
 from sigma2.cli import main as sigma2_main
 
@@ -66,21 +66,21 @@ def test_the_command_line_shows_it_on_a_terminal_stderr_only(monkeypatch, termin
         notices.compiling()
         return original(*args, **kwargs)
     monkeypatch.setattr(harness, "fly", compiling_fly)
-    r = CliRunner().invoke(main, ["fly", "--scenario", "rest", "--seconds", "0.1"])
+    r = CliRunner().invoke(cli, ["fly", "--scenario", "rest", "--seconds", "0.1"])
     assert r.exit_code == 0, r.output
     assert r.stderr.startswith("compiling the emulator, once per machine") is terminal
     assert "compiling" not in r.stdout
 
 
 def test_compare_reports_each_scenario_on_stderr_and_keeps_stdout_json():
-    r = CliRunner().invoke(main, ["compare", "--scenario", "rest", "--seconds", "0.5",
+    r = CliRunner().invoke(cli, ["compare", "--scenario", "rest", "--seconds", "0.5",
                                   "--json"])
     assert r.exit_code == 0, r.stderr
     assert "compare: 1 of 1 done: rest (within its bounds)" in r.stderr.splitlines()
     json.loads(r.stdout)
 
 
-@pytest.mark.parametrize("cli, name", [(main, "kss747"), (sigma2_main, "sigma2")])
+@pytest.mark.parametrize("cli, name", [(cli, "kss747"), (sigma2_main, "sigma2")])
 def test_version_from_the_package_metadata(cli, name):
     r = CliRunner().invoke(cli, ["--version"])
     assert r.exit_code == 0 and r.output == f"{name}, version {version('sigma2-kss747')}\n"

@@ -186,8 +186,8 @@ def test_an_unwritable_directory_is_refused(tmp_path):
 def kss747(*args):
     from click.testing import CliRunner
 
-    from kss747.cli import main
-    return CliRunner().invoke(main, list(args))
+    from kss747.cli import cli
+    return CliRunner().invoke(cli, list(args))
 
 
 def test_fly_out_writes_exactly_the_named_file(tmp_path):

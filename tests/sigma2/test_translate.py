@@ -49,7 +49,7 @@ def flown(program, how, inputs, words, records, ranges, budget, setup=None, tran
 
 
 def interpreted(*args):
-    """The same flight on the compiled interpreter (``fast.run``)."""
+    """The same flight on the compiled interpreter (``fast.run_interpreted``)."""
     return flown(*args, translate_after=MAX_BUDGET)
 
 
@@ -341,7 +341,7 @@ def test_slices_end_mid_flight_and_resume_exactly():
         flight = job.flight(m, CODE, CODE + 6, np.array([DATA]), words, np.array([DATA + 3]),
                             recorded, np.zeros(65536, dtype=np.int64), counts, 100)
         while True:
-            status = translate.run(m, flight, *([size] if size else []))
+            status = translate.run_translated(m, flight, *([size] if size else []))
             if status != job.STATUS_SLICE:
                 break
         results.append((status, m.snapshot(), recorded, counts))
@@ -373,8 +373,9 @@ def test_the_tier_is_the_machines_own_count(monkeypatch):
     m.load_words(CODE, [isa.RESET_OV_WORD, isa.memory_word(isa.OP_B, -1, relative=True)])
     m.p = CODE
     calls = []
-    for module in (fast, translate):
-        monkeypatch.setattr(module, "run", lambda *a, real=module.run, name=module.__name__,
+    for module, run in ((fast, "run_interpreted"), (translate, "run_translated")):
+        real = getattr(module, run)
+        monkeypatch.setattr(module, run, lambda *a, real=real, name=module.__name__,
                             **k: calls.append(name) or real(*a, **k))
     assert not tiers.translates(m)
     m.run(max_instructions=1500)

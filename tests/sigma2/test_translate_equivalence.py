@@ -108,8 +108,9 @@ def test_numba_caches_are_stamped_with_the_code_they_compile_in(function, compil
     globals (``jit.py``): ``blocks._entries`` compiles ``predecode.entry`` in, ``_fly`` the
     whole interpreter ``fast._run`` (the kernels inlined), the job and codegen's state layout.
     An edited fast.py otherwise kept running in translated flights from the stale cache (seen:
-    a change to the interpreter's cycle count showed on ``fast.run`` and not on a translated
-    ``Machine.run``). Here: the stamp changes with the contents of each of those files."""
+    a change to the interpreter's cycle count showed on ``fast.run_interpreted`` and not on a
+    translated ``Machine.run``). Here: the stamp changes with the contents of each of those
+    files."""
     locator = function._cache._impl._locator
     before = locator.get_source_stamp()
     real = Path.read_bytes

@@ -27,9 +27,9 @@ def parts(name: str, seconds: float) -> dict[str, float]:
     flight = harness.fly(catalog.get(name), seconds)
     words = compare.words_by_symbol(flight.input_words[1])
     out["emulator"], t = time.perf_counter() - t, time.perf_counter()
-    run = ref.run(words, k)
+    run = ref.run_as_programmed(words, k)
     out["as-programmed"], t = time.perf_counter() - t, time.perf_counter()
-    washout.run(*compare.written_inputs(words))
+    washout.run_as_written(*compare.written_inputs(words))
     out["as-written"], t = time.perf_counter() - t, time.perf_counter()
     compare.bounds(run, k, compare.looky_error_lsb())
     out["bounds"] = time.perf_counter() - t
@@ -51,9 +51,9 @@ def main() -> None:
     totals = []
     for _ in range(args.repeats):
         start = time.perf_counter()
-        compare_report.compare_all(catalog.names(), args.seconds)
+        compare_report.compare_all(catalog.scenario_names(), args.seconds)
         totals.append(time.perf_counter() - start)
-    print(f"all {len(catalog.names())} scenarios x {args.seconds:g} s: median "
+    print(f"all {len(catalog.scenario_names())} scenarios x {args.seconds:g} s: median "
           f"{statistics.median(totals):.2f} s (of {args.repeats})")
 
 

@@ -60,7 +60,8 @@ class FrameLoop:
         """Fly the first ``frames`` frames (all by default) on a fresh machine: as ``fly``
         does (interpreted, then translated once the machine has run ``translate_after``
         instructions, ``fly``'s default; ``state.MAX_BUDGET``: on the compiled interpreter
-        alone, ``fast.run``), counting per address if ``profile`` (``fly(profile=True)``)."""
+        alone, ``fast.run_interpreted``), counting per address if ``profile``
+        (``fly(profile=True)``)."""
         words = self.words[:frames]
         m = Machine(translate_after=translate_after)
         m.mem[:] = self.image.memory

@@ -9,7 +9,7 @@ of flight (20 frames per second) and prints, as medians of ``--repeats`` runs af
   words prepared beforehand: interpreted, then translated by ``sigma2.translate``, as
   ``sigma2.tiers`` decides): emulated instructions/s
   (wall and thread CPU), frames/s and wall time per flight-hour; and the same flight on the
-  compiled interpreter alone (``fast.run``), for comparison;
+  compiled interpreter alone (``fast.run_interpreted``), for comparison;
 - ``fly``: the same flight end to end through ``kss747.harness.fly`` (input history, encoding,
   emulation, conversion to SI, leg lengths, limit check) and its non-emulation part (``fly``
   minus the emulation median), in wall time and in this process's CPU time (which stays
@@ -112,7 +112,7 @@ def report(r: dict) -> str:
         f"({e['cpu_mips']:.1f} M/s thread CPU), {e['frames_per_s']:,.0f} frames/s, "
         f"{e['wall_s_per_flight_hour']:.3f} s per flight-hour",
         f"the same, interpreted : {r['interpreter']['mips']:7.1f} M instructions/s wall "
-        f"(fast.run, no translation)",
+        f"(fast.run_interpreted, no translation)",
         f"fly end to end        : {f['wall_s']:.3f} s ({f['wall_s_per_flight_hour']:.3f} s per "
         f"flight-hour), of which not emulation {f['non_emulation_s']:.3f} s",
         f"fly, process CPU time : {f['cpu_s']:.3f} s, of which not emulation "

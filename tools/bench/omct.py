@@ -59,9 +59,9 @@ def parts() -> None:
         omct_runs.written(sc, p)
     print(f"  as-written runs: {clock() - t:.2f} s CPU")
     t = clock()
-    result = omct.run()
-    omct_report.as_json(result)
-    print(f"  the whole omct.run + JSON again: {clock() - t:.2f} s CPU")
+    result = omct.measure_responses()
+    omct_report.omct_json(result)
+    print(f"  the whole omct.measure_responses + JSON again: {clock() - t:.2f} s CPU")
 
 
 def main() -> None:

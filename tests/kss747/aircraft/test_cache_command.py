@@ -23,7 +23,7 @@ from click.testing import CliRunner
 
 from helpers.caches import OTHER_USER, ROOT, digest, translated_run
 from kss747.aircraft import cache, fly
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.errors import OutputError
 from sigma2 import cache_entries, files
 from sigma2.errors import CacheWarning, SettingError
@@ -49,7 +49,7 @@ def age(path: Path, seconds_ago: float) -> None:
 
 
 def run(*args: str, env: dict | None = None):
-    result = CliRunner().invoke(main, ["cache", *args], env=env)
+    result = CliRunner().invoke(cli, ["cache", *args], env=env)
     return result.exit_code, result.stdout, result.stderr
 
 

@@ -75,12 +75,12 @@ would replace the machine's /dev/zero (CI runs as root)."""
 def test_a_cache_directory_is_made_private_at_every_level(tmp_path):
     parent = tmp_path / "home"
     parent.mkdir(mode=0o755)
-    made = files.cache_directory(str(parent / "a" / "b" / "cache"))
+    made = files.private_directory(str(parent / "a" / "b" / "cache"))
     assert made == str(parent / "a" / "b" / "cache")
     for level in ("a", "a/b", "a/b/cache"):
         assert mode_of(parent / level) == 0o700
     assert mode_of(parent) == 0o755                    # what was there is left as it was
-    assert files.cache_directory(made) == made        # an existing private one is used
+    assert files.private_directory(made) == made        # an existing private one is used
 
 
 @pytest.mark.parametrize("mode", [0o777, 0o775, 0o757])
@@ -88,21 +88,21 @@ def test_a_cache_directory_others_can_write_is_not_trusted(tmp_path, mode):
     os.chmod(tmp_path, mode)
     with pytest.raises(UntrustedCache, match=f"cache directory not used: others can write it "
                                              f"\\(mode {mode:04o}\\)"):
-        files.cache_directory(str(tmp_path))
+        files.private_directory(str(tmp_path))
 
 
 @pytest.mark.skipif(not ROOT, reason="needs chown")
 def test_a_cache_directory_another_user_owns_is_not_trusted(tmp_path):
     os.chown(tmp_path, OTHER_USER, OTHER_USER)
     with pytest.raises(UntrustedCache, match=f"owned by user {OTHER_USER}, not by this user"):
-        files.cache_directory(str(tmp_path))
+        files.private_directory(str(tmp_path))
 
 
 def test_a_cache_directory_that_is_a_file_or_under_one_cannot_be_made(tmp_path):
     (tmp_path / "f").write_text("x")
     for path in (tmp_path / "f", tmp_path / "f" / "cache"):
         with pytest.raises(SourceError, match="cannot create the cache directory") as info:
-            files.cache_directory(str(path))
+            files.private_directory(str(path))
         assert not isinstance(info.value, UntrustedCache)
 
 

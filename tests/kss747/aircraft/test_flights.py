@@ -157,11 +157,11 @@ def test_a_long_flight_reports_its_progress(monkeypatch):
 def test_the_cli_shows_the_aircraft_bar_for_a_long_fresh_flight(monkeypatch):
     from click.testing import CliRunner
 
-    from kss747.cli import main
+    from kss747.cli import cli
     monkeypatch.setattr(progress, "SHOW_PROGRESS_FRAMES", 50)
-    result = CliRunner().invoke(main, ["fly", "--scenario", "roll", "--seconds", "5"])
+    result = CliRunner().invoke(cli, ["fly", "--scenario", "roll", "--seconds", "5"])
     assert result.exit_code == 0 and "aircraft" in result.stderr
-    again = CliRunner().invoke(main, ["fly", "--scenario", "roll", "--seconds", "5"])
+    again = CliRunner().invoke(cli, ["fly", "--scenario", "roll", "--seconds", "5"])
     assert again.exit_code == 0 and "aircraft" not in again.stderr      # from the cache
 
 

@@ -19,7 +19,7 @@ from kss747.audit import lines as ln
 from kss747.audit import overflow as ov
 from kss747.audit import quantisation as qn
 from kss747.audit import report
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.dec_constants import patched_image
 from sigma2 import Machine, semantics, tiers
 from sigma2.frames import run_frames
@@ -34,7 +34,7 @@ value of theta_hp not fitting its word."""
 
 
 def kss747(*args):
-    return CliRunner().invoke(main, ["audit", *args])
+    return CliRunner().invoke(cli, ["audit", *args])
 
 
 def _window(image, scenario: str, first: int, last: int, fast: bool,

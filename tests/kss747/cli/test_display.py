@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from kss747.cli import main
+from kss747.cli import cli
 from sigma2.text import printable
 
 REPO = Path(__file__).resolve().parents[3]
@@ -39,7 +39,7 @@ def odd_scenario(scenario_csv, tmp_path):
 def test_fly_draws_and_prints_a_scenario_file_whose_name_is_not_utf8(tmp_path, odd_scenario,
                                                                     suffix):
     plot = tmp_path / f"fly{suffix}"
-    result = CliRunner().invoke(main, ["fly", "--scenario", str(odd_scenario), "--plot",
+    result = CliRunner().invoke(cli, ["fly", "--scenario", str(odd_scenario), "--plot",
                                        str(plot)])
     assert result.exit_code == 0, result.output
     assert "b\\udcffse.csv" in result.stdout and plot.stat().st_size > 1000
@@ -48,11 +48,11 @@ def test_fly_draws_and_prints_a_scenario_file_whose_name_is_not_utf8(tmp_path, o
 def test_compare_and_timing_print_it_too(tmp_path, odd_scenario):
     plots = tmp_path / "plots"
     plots.mkdir()
-    result = CliRunner().invoke(main, ["compare", "--scenario", str(odd_scenario), "--seconds",
+    result = CliRunner().invoke(cli, ["compare", "--scenario", str(odd_scenario), "--seconds",
                                        "0.5", "--plot", str(plots)])
     assert result.exit_code == 0 and "b\\udcffse.csv" in result.stdout, result.output
     assert [p.stat().st_size > 1000 for p in plots.iterdir()] == [True]
-    result = CliRunner().invoke(main, ["timing", "--scenario", str(odd_scenario), "--seconds",
+    result = CliRunner().invoke(cli, ["timing", "--scenario", str(odd_scenario), "--seconds",
                                        "0.5"])
     assert result.exit_code == 2 and "0.8" in result.output       # (timing: 16 frames at least)
 
@@ -64,8 +64,8 @@ def test_a_geometry_named_with_a_lone_surrogate_is_drawn_and_described(tmp_path,
     path = tmp_path / "g.json"
     path.write_text(json.dumps(geometry))                       # "b\udcffse" as a JSON escape
     plot = tmp_path / f"g{suffix}"
-    result = CliRunner().invoke(main, ["platform", "--geometry", str(path), "--plot", str(plot)])
+    result = CliRunner().invoke(cli, ["platform", "--geometry", str(path), "--plot", str(plot)])
     assert result.exit_code == 0, result.output
     assert result.stdout.startswith("b\\udcffse") and plot.stat().st_size > 1000
-    as_json = CliRunner().invoke(main, ["platform", "--geometry", str(path), "--json"])
+    as_json = CliRunner().invoke(cli, ["platform", "--geometry", str(path), "--json"])
     assert as_json.exit_code == 0 and json.loads(as_json.stdout)["name"] == "b\udcffse"

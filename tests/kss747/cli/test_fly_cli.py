@@ -11,11 +11,11 @@ from click.testing import CliRunner
 from kss747 import catalog
 from kss747 import kinematic_scenarios as KS
 from kss747 import variables as V
-from kss747.cli import main
+from kss747.cli import cli
 
 
 def kss747(*args):
-    return CliRunner().invoke(main, ["fly", *args])
+    return CliRunner().invoke(cli, ["fly", *args])
 
 
 def test_default_is_the_flown_takeoff_and_the_summary_names_everything():
@@ -32,7 +32,7 @@ def test_default_is_the_flown_takeoff_and_the_summary_names_everything():
 def test_list_names_every_scenario():
     result = kss747("--list")
     assert result.exit_code == 0
-    for name in catalog.names():
+    for name in catalog.scenario_names():
         assert name in result.output
 
 
@@ -215,7 +215,7 @@ def test_an_unknown_scenario_is_an_error_even_with_list(args):
     result = kss747(*args)
     assert result.exit_code == 1, result.output
     assert "unknown scenario 'nope'" in result.output
-    for name in catalog.names():
+    for name in catalog.scenario_names():
         assert name in result.output
     assert "Traceback" not in result.output
 
@@ -241,7 +241,7 @@ def test_every_seconds_option_takes_whole_frames_only(command):
     --seconds now refuses a duration that is no whole number of frames before anything runs,
     naming the nearest valid ones."""
     seconds = "0.87" if command[0] == "timing" else "0.07"    # timing: at least 16 frames
-    result = CliRunner().invoke(main, [*command, "--seconds", seconds])
+    result = CliRunner().invoke(cli, [*command, "--seconds", seconds])
     assert result.exit_code == 1, result.output
     assert f"seconds: {seconds} is not a whole number of 50 ms frames" in result.output
     assert ("nearest: 0.85 s or 0.9 s" if command[0] == "timing" else
@@ -307,6 +307,6 @@ def test_the_summary_names_the_engines_that_flew():
     assert long.interpreter == "translated"
     assert long.counts[..., 0].sum() > DEFAULT_TRANSLATE_AFTER
     assert harness.fly("aileron-step", 600.0, profile=True).interpreter == "translated"
-    result = CliRunner().invoke(main, ["fly", "--scenario", "aileron-step", "--seconds", "600"])
+    result = CliRunner().invoke(cli, ["fly", "--scenario", "aileron-step", "--seconds", "600"])
     assert result.exit_code == 0
     assert "12000 x 50 ms = 600 s, fast interpreter, then translated" in result.output

@@ -57,7 +57,7 @@ IMPORTING = textwrap.dedent('''
 
 
 def test_ctrl_c_while_the_program_still_imports():
-    """Before ``kss747.cli.main`` runs (its modules take a second or more to import on a busy
+    """Before ``kss747.cli.cli`` runs (its modules take a second or more to import on a busy
     machine): the program's own first line handles Ctrl-C; one line, exit 130."""
     status, out, err = interrupt(IMPORTING + kss747("fly", "--seconds", "1"))
     assert_interrupted(status, err, "fly")
@@ -125,7 +125,7 @@ def test_in_process_callers_get_their_handler_back(monkeypatch):
         raise KeyboardInterrupt
     monkeypatch.setattr(harness, "fly", stop)
     before = signal.getsignal(signal.SIGINT)
-    result = CliRunner().invoke(cli.main, ["timing", "--scenario", "rest", "--seconds", "1"])
+    result = CliRunner().invoke(cli.cli, ["timing", "--scenario", "rest", "--seconds", "1"])
     assert result.exit_code == 130 and "Aborted!" not in result.output
     assert result.output.strip().splitlines() == ["interrupted (Ctrl-C): kss747 timing stopped"]
     assert signal.getsignal(signal.SIGINT) is before

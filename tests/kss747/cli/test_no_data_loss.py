@@ -117,7 +117,7 @@ def test_every_file_the_image_build_reads_is_refused_as_an_output(monkeypatch):
 
 
 def kss747(*args: str):
-    return CliRunner().invoke(kcli.main, list(args))
+    return CliRunner().invoke(kcli.cli, list(args))
 
 
 def test_a_sweep_never_writes_over_a_scenario_file_its_spec_names(tmp_path, scenario_csv,

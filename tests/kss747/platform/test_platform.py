@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from kss747 import platform as pf
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.frame import FRAME_S
 
 G = pf.default_geometry()
@@ -410,7 +410,7 @@ def test_missing_geometry_file(tmp_path):
 # --- the command -------------------------------------------------------------------------------
 
 def test_cli_text_prints_limits_beside_table1():
-    result = CliRunner().invoke(main, ["platform"])
+    result = CliRunner().invoke(cli, ["platform"])
     assert result.exit_code == 0, result.output
     sd = pf.single_dof_limits(G)
     row = next(line for line in result.output.splitlines() if line.strip().startswith("theta"))
@@ -419,7 +419,7 @@ def test_cli_text_prints_limits_beside_table1():
 
 
 def test_cli_json_matches_the_library():
-    result = CliRunner().invoke(main, ["platform", "--json"])
+    result = CliRunner().invoke(cli, ["platform", "--json"])
     assert result.exit_code == 0
     d = json.loads(result.output)
     sd = pf.single_dof_limits(G)
@@ -448,7 +448,7 @@ def test_cli_bad_geometry_is_one_message(tmp_path, recwarn, text, message):
         path.write_text(text)
     elif text is not None:
         path.write_bytes(text)
-    result = CliRunner().invoke(main, ["platform", "--geometry", str(path), "--plot", str(plot)])
+    result = CliRunner().invoke(cli, ["platform", "--geometry", str(path), "--plot", str(plot)])
     # SystemExit: not an uncaught error
     assert result.exit_code == 1 and isinstance(result.exception, SystemExit)
     assert result.output.startswith(f"Error: {path}:") and message in result.output
@@ -460,10 +460,10 @@ def test_cli_bad_geometry_is_one_message(tmp_path, recwarn, text, message):
 
 def test_cli_plot(tmp_path):
     out = tmp_path / "base.png"
-    result = CliRunner().invoke(main, ["platform", "--plot", str(out)])
+    result = CliRunner().invoke(cli, ["platform", "--plot", str(out)])
     assert result.exit_code == 0, result.output
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    bad = CliRunner().invoke(main, ["platform", "--plot", str(tmp_path / "no" / "dir" / "x.png")])
+    bad = CliRunner().invoke(cli, ["platform", "--plot", str(tmp_path / "no" / "dir" / "x.png")])
     assert bad.exit_code == 1 and "x.png: cannot write: directory" in bad.output
 
 
@@ -472,7 +472,7 @@ def test_cli_with_a_supplied_geometry(tmp_path):
     mine = pf.symmetric_hexapod(1.5, 1.0, 0.2, 0.2, 1.5, 0.3, 0.0, 1.2, 2.2, 0.5, name="my base")
     path = tmp_path / "mine.json"
     pf.save_geometry(mine, path)
-    d = json.loads(CliRunner().invoke(main, ["platform", "--json", "--geometry", str(path)]).output)
+    d = json.loads(CliRunner().invoke(cli, ["platform", "--json", "--geometry", str(path)]).output)
     sd = pf.single_dof_limits(mine)
     assert d["name"] == "my base" and d["stroke"]["leg_max"] == 2.2
     np.testing.assert_allclose(d["base_joints"], mine.base_joints)
@@ -483,7 +483,7 @@ def test_cli_axis_the_stroke_does_not_bound(tmp_path):
     """A stroke too long to bind within the search span: says so (no number, no legs), and plots."""
     path, plot = tmp_path / "wide.json", tmp_path / "wide.png"
     pf.save_geometry(WIDE.replace(leg_max=20.0), path)
-    result = CliRunner().invoke(main, ["platform", "--geometry", str(path), "--plot", str(plot)])
+    result = CliRunner().invoke(cli, ["platform", "--geometry", str(path), "--plot", str(plot)])
     assert result.exit_code == 0, result.output
     row = next(line for line in result.output.splitlines() if line.strip().startswith("x "))
     assert "<-4.00" in row and ">+4.00" in row and "none" in row and plot.exists()
@@ -540,7 +540,7 @@ def test_platform_package_is_small_modules_and_draws_only_through_plots():
 def test_platform_plot_on_stdout_keeps_the_text_off_it():
     """docs/reliability.md#outputs: `--plot -` writes the figure to standard output, alone (the
     description went there too, before the PNG bytes)."""
-    result = CliRunner().invoke(main, ["platform", "--plot", "-"])
+    result = CliRunner().invoke(cli, ["platform", "--plot", "-"])
     assert result.exit_code == 0, result.output
     assert result.stdout_bytes.startswith(b"\x89PNG")
     assert "axis  unit" in result.stderr

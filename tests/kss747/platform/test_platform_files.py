@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kss747 import platform as pf
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.platform import datafile
 
 G = pf.default_geometry()
@@ -70,7 +70,7 @@ def test_every_problem_gets_its_own_line(tmp_path):
 def test_a_device_or_oversized_geometry_file_is_refused(tmp_path, monkeypatch):
     """Bounded inputs (docs/reliability.md#inputs): `kss747 platform --geometry /dev/zero` gave
     MemoryError."""
-    result = CliRunner().invoke(main, ["platform", "--geometry", "/dev/zero"])
+    result = CliRunner().invoke(cli, ["platform", "--geometry", "/dev/zero"])
     assert result.exit_code == 1 and result.output == (
         "Error: /dev/zero: cannot read geometry file: it is a character device, not a regular "
         "file\n")

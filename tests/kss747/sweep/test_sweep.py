@@ -13,7 +13,7 @@ import pytest
 from click.testing import CliRunner
 
 from kss747 import cues, harness, sweep
-from kss747.cli import main
+from kss747.cli import cli
 from sigma2.asm.dec import dec_word
 from sigma2.isa import signed
 
@@ -92,7 +92,7 @@ def test_a_bad_spec_gets_one_located_message(tmp_path, text, message):
         sweep.load_spec(path)
     assert str(info.value).startswith(str(tmp_path)), info.value
     assert message in str(info.value), info.value
-    result = CliRunner().invoke(main, ["sweep", path])
+    result = CliRunner().invoke(cli, ["sweep", path])
     assert result.exit_code == 1
     assert message in result.output and "Traceback" not in result.output
     assert len(result.output.strip().splitlines()) == 1
@@ -254,13 +254,13 @@ def test_cli_runs_the_readme_example_locally_and_on_a_local_cluster(tmp_path):
     and with --dask on a LocalCluster, and the two files are the same bytes."""
     from dask.distributed import LocalCluster
     local, remote = tmp_path / "local.csv", tmp_path / "dask.csv"
-    result = CliRunner().invoke(main, ["sweep", str(EXAMPLE), "--out", str(local),
+    result = CliRunner().invoke(cli, ["sweep", str(EXAMPLE), "--out", str(local),
                                        "--workers", "2"])
     assert result.exit_code == 0, result.output
     assert "flight-hours per wall-hour" in result.output
     with LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
                       dashboard_address=None) as cluster:
-        result = CliRunner().invoke(main, ["sweep", str(EXAMPLE), "--out", str(remote),
+        result = CliRunner().invoke(cli, ["sweep", str(EXAMPLE), "--out", str(remote),
                                            "--dask", cluster.scheduler_address])
     assert result.exit_code == 0, result.output
     assert local.read_bytes() == remote.read_bytes()
@@ -286,24 +286,24 @@ def test_cli_refuses_bad_outputs_and_schedulers(tmp_path, monkeypatch):
     spec = write(tmp_path, SMALL)
     for out, message in ((tmp_path / "t.xlsx", "written as .csv or .parquet"),
                          (tmp_path / "no" / "t.csv", "t.csv"), (spec, "")):
-        result = CliRunner().invoke(main, ["sweep", spec, "--out", str(out)])
+        result = CliRunner().invoke(cli, ["sweep", spec, "--out", str(out)])
         assert result.exit_code == 1 and "Traceback" not in result.output
         assert result.output.startswith("Error:") and message in result.output
-    result = CliRunner().invoke(main, ["sweep", spec, "--dask", "x:1", "--workers", "2"])
+    result = CliRunner().invoke(cli, ["sweep", spec, "--dask", "x:1", "--workers", "2"])
     assert result.exit_code == 2 and "--workers is for local runs" in result.output
     # defect: an empty --dask address was falsy, so the sweep ran locally (and --workers with
     # it was accepted): the option was silently ignored
     for args in (["--dask", ""], ["--dask", " ", "--workers", "2"]):
-        result = CliRunner().invoke(main, ["sweep", spec, *args])
+        result = CliRunner().invoke(cli, ["sweep", spec, *args])
         assert result.exit_code == 2 and "--dask: no address given" in result.output, args
     # defect: `--out -` (docs/reliability.md#outputs: standard output) was refused as "a file
     # without suffix"
-    dash = CliRunner().invoke(main, ["sweep", spec, "--out", "-", "--workers", "1"])
+    dash = CliRunner().invoke(cli, ["sweep", spec, "--out", "-", "--workers", "1"])
     assert dash.exit_code == 0 and dash.stdout.startswith("run,scenario,"), dash.output
     with pytest.raises(sweep.SweepError, match="no Dask scheduler address"):
         sweep.run_sweep(sweep.load_spec(spec), address="")
     monkeypatch.setattr(sweep.cluster, "HANDSHAKE_TIMEOUT_S", 1.0)
-    result = CliRunner().invoke(main, ["sweep", spec, "--dask", "tcp://127.0.0.1:9"])
+    result = CliRunner().invoke(cli, ["sweep", spec, "--dask", "tcp://127.0.0.1:9"])
     assert result.exit_code == 1 and "cannot reach the Dask scheduler" in result.output
 
 
@@ -315,7 +315,7 @@ def test_missing_optional_packages_get_a_message(tmp_path, monkeypatch):
         monkeypatch.setitem(sys.modules, module, None)      # import raises ImportError
     for args, message in ((["--out", str(tmp_path / "t.parquet")], "needs pyarrow"),
                           (["--dask", "tcp://127.0.0.1:9"], "[dask]")):
-        result = CliRunner().invoke(main, ["sweep", spec, *args])
+        result = CliRunner().invoke(cli, ["sweep", spec, *args])
         assert result.exit_code == 1 and message in result.output, result.output
         assert "Traceback" not in result.output and "runs (" not in result.output
     assert not (tmp_path / "t.parquet").exists()

@@ -23,7 +23,7 @@ def test_cue_columns_follow_a_patched_constant(tmp_path):
     rows = [sweep.fly_run(r) for r in spec.runs]
     assert all(r["status"] == "ok" for r in rows), rows
     table = sweep.make_table(spec, dict(enumerate(rows)))
-    for name in cue_columns.names(spec.cues):
+    for name in cue_columns.column_names(spec.cues):
         assert name in table.columns
     g1, g7 = table.column("omct1_gain_1"), table.column("omct7_gain_1")
     assert g1[0] == pytest.approx(g1[1], rel=1e-3)

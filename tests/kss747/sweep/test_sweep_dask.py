@@ -19,7 +19,7 @@ from click.testing import CliRunner
 import blocking_flyers
 from interrupting import TESTS_ON_PATH, assert_interrupted, interrupt, kss747
 from kss747 import sweep
-from kss747.cli import main
+from kss747.cli import cli
 
 SPEC = 'seconds = 0.5\nscenarios = ["rest"]\n[[variants]]\nconstants = { KX1 = [-0.01, -0.02] }\n'
 
@@ -62,7 +62,7 @@ def serving(handler):
 
 def refused(spec: str, address: str) -> str:
     """The sweep's one Error line at ``address``; nothing flown, nothing written."""
-    result = CliRunner().invoke(main, ["sweep", spec, "--dask", address])
+    result = CliRunner().invoke(cli, ["sweep", spec, "--dask", address])
     assert result.exit_code == 1, result.output
     errors = [line for line in result.output.splitlines() if line.startswith("Error:")]
     assert len(errors) == 1 and "Traceback" not in result.output, result.output

@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from kss747 import kinematic_scenarios, scenario_files, sweep
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.errors import Kss747ArgumentError, Kss747ArgumentTypeError
 
 
@@ -29,7 +29,7 @@ def refused(path: str, message: str) -> str:
     with pytest.raises(sweep.SpecError) as info:
         sweep.load_spec(path)
     assert str(info.value).startswith(path) and message in str(info.value), info.value
-    result = CliRunner().invoke(main, ["sweep", path])
+    result = CliRunner().invoke(cli, ["sweep", path])
     assert result.exit_code == 1 and "Traceback" not in result.output, result.output
     assert result.output.strip().splitlines() == [f"Error: {info.value}"], result.output
     return str(info.value)
@@ -179,7 +179,7 @@ def test_an_interrupted_table_round_trips(small):
 def test_the_summary_names_the_workers_used(tmp_path):
     """Was: '--workers 1024' for a 1-run sweep said 'on 1024 workers'."""
     spec = write(tmp_path, 'seconds = 0.5\nscenarios = ["rest"]\n')
-    result = CliRunner().invoke(main, ["sweep", spec, "--workers", "1024", "--out",
+    result = CliRunner().invoke(cli, ["sweep", spec, "--workers", "1024", "--out",
                                        str(tmp_path / "t.csv")])
     assert result.exit_code == 0, result.output
     assert "on 1 local worker process(es)" in result.output
@@ -288,7 +288,7 @@ def test_any_spec_is_runs_or_one_located_error(tmp_path_factory, kind, spec, gar
         loaded = sweep.load_spec(str(path))
     except sweep.SpecError as exc:
         assert str(exc).startswith(f"{path}") and "\n" not in str(exc), exc
-        result = CliRunner().invoke(main, ["sweep", str(path), "--out", str(folder / "t.csv")])
+        result = CliRunner().invoke(cli, ["sweep", str(path), "--out", str(folder / "t.csv")])
         assert result.exit_code == 1 and result.exception.__class__ is SystemExit, result
         assert result.output.splitlines()[-1] == f"Error: {exc}", result.output
     else:                                # the table of its runs can be written, and read back

@@ -17,7 +17,7 @@ from helpers.views import achieved, arrays, saved_flight, view, with_arrays
 from kss747 import harness
 from kss747 import platform as pf
 from kss747 import variables as V
-from kss747.cli import main
+from kss747.cli import cli
 from kss747.view import channels, flightfile, packing, page_data, page_html, read_flight
 
 SIZE_BOUND = 10 * 2**20
@@ -152,7 +152,7 @@ def test_the_page_goes_next_to_the_flight_or_exactly_where_told(flight_file, tmp
         in result.output
     result = view(str(src), "-o", str(tmp_path / "page"))
     assert result.exit_code == 0 and (tmp_path / "page").read_text().startswith("<!DOCTYPE")
-    result = CliRunner().invoke(main, ["view", str(src), "-o", "-"])
+    result = CliRunner().invoke(cli, ["view", str(src), "-o", "-"])
     assert result.exit_code == 0 and result.stdout.startswith("<!DOCTYPE html>")
     assert result.stdout.rstrip().endswith("</html>") and "page written" not in result.output
 
