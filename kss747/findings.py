@@ -90,8 +90,8 @@ def dead_zone(seconds: float = 3600.0) -> dict[str, float]:
     stay on the stop (s)."""
     words = dead_zone_words()
     f = harness.fly("aileron-step", seconds)
-    words = compare.scenario_words(catalog.get("aileron-step"), seconds)
-    w = washout.run_as_written(*compare.written_inputs(words))
+    inputs = compare.scenario_words(catalog.get("aileron-step"), seconds)
+    w = washout.run_as_written(*compare.written_inputs(inputs))
     out = {"stop_words": float(words), "stop_deg": words * V.VARIABLES["MPITCHSM"].lsb * DEG}
     for name in ("MPITCHSM", "MROLLSM", "MPITCHC", "MROLLC"):
         out[f"{name}_emulator_deg"] = float(f.si[name][-1] * DEG)

@@ -16,8 +16,8 @@ an attitude of 5 deg, lowered at high frequency so that the angular acceleration
 limit per axis (the program's acceleration words, and for yaw the lateral acceleration of the
 c.g. 25.9 m behind the reference point, F_y/W <= 0.8154 g), and 1 m/s^2 of specific force. The
 program is fixed point, so the response depends on the amplitude: ``quantisation`` compares the
-emulator with the as-programmed model on the same input words, and ``measure_responses(scale=...)`` repeats
-the test at other amplitudes.
+emulator with the as-programmed model on the same input words, and
+``measure_responses(scale=...)`` repeats the test at other amplitudes.
 
 Gain and phase come from a least-squares fit over the whole periods of the window after the
 transient (``fit``), of the aircraft's input cue and of the cab's output cue on the same frame

@@ -65,6 +65,7 @@ def _collect(stream, into: list, arrived: queue.Queue) -> None:
     for line in stream:
         into.append(line)
         arrived.put(line)
+    arrived.put(None)                      # the end: nothing more can arrive
 
 
 def interrupt(script: str, env: dict | None = None, ready=("running",), signals: int = 1,
@@ -87,9 +88,14 @@ def interrupt(script: str, env: dict | None = None, ready=("running",), signals:
         deadline, seen = time.monotonic() + PATIENCE_S, set()
         while not set(ready) <= seen:
             try:
-                seen.add(arrived.get(timeout=max(0.0, deadline - time.monotonic())).strip())
+                line = arrived.get(timeout=max(0.0, deadline - time.monotonic()))
             except queue.Empty:
                 raise AssertionError(f"never ready: {out} {err}") from None
+            if line is None:       # its output closed: it cannot get ready (a failed import)
+                child.wait(timeout=PATIENCE_S)
+                readers[1].join(timeout=PATIENCE_S)
+                raise AssertionError(f"ended before it was ready: {out} {err}")
+            seen.add(line.strip())
         assert before is None or before(), f"the child never got inside its run: {out} {err}"
         for _ in range(signals):
             (os.killpg if group else os.kill)(child.pid, signal.SIGINT)
@@ -129,4 +135,4 @@ def kss747(*args: str) -> str:
     """The script's end: the kss747 program itself (its console script's entry point), with
     this command line."""
     return (f"sys.argv = ['kss747', *{list(args)!r}]\n"
-            "from kss747.__main__ import run\nrun()\n")
+            "from kss747.__main__ import start\nstart()\n")

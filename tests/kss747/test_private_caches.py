@@ -31,7 +31,7 @@ def test_flights_and_translations_go_to_the_runs_caches(tmp_path_factory):
     assert base in flights.parents and base in translations.parents
     fly("roll", 0.5)
     assert translated_run(translations)
-    done = subprocess.run([sys.executable, "-c", "from kss747.cli import main; main()", "fly",
+    done = subprocess.run([sys.executable, "-c", "from kss747.cli import cli; cli()", "fly",
                            "--scenario", "touchdown", "--seconds", "0.5"],
                           capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr

@@ -131,8 +131,8 @@ def test_fly_with_a_plot_that_cannot_be_written_leaves_the_earlier_files(tmp_pat
 
 def run_with_stdout_full(args: list[str], cwd) -> subprocess.CompletedProcess:
     with open(FULL, "w") as full:
-        return subprocess.run([sys.executable, "-c", "import sys; from kss747.cli import main; "
-                               "main(sys.argv[1:])", *args], stdout=full, stderr=subprocess.PIPE,
+        return subprocess.run([sys.executable, "-c", "import sys; from kss747.cli import cli; "
+                               "cli(sys.argv[1:])", *args], stdout=full, stderr=subprocess.PIPE,
                               text=True, cwd=cwd, timeout=600)      # a hang guard
 
 
@@ -239,9 +239,9 @@ def test_ctrl_c_leaves_every_old_file_or_every_new_one_and_no_temporary(tmp_path
     old = olds(tmp_path, "prev.npz", "prev.csv", "prev.png")
     script = hold_at(*where) + textwrap.dedent("""
         import contextlib
-        from kss747.cli import main
+        from kss747.cli import cli
         with contextlib.redirect_stdout(sys.stderr):
-            main(['fly', '--scenario', 'rest', '--seconds', '0.5', '--out', 'prev.npz',
+            cli(['fly', '--scenario', 'rest', '--seconds', '0.5', '--out', 'prev.npz',
                   '--csv', 'prev.csv', '--plot', 'prev.png'])
     """)
     cwd = os.getcwd()

@@ -296,8 +296,8 @@ def test_fly_csv_onto_its_own_standard_output_holds_the_csv_alone(tmp_path, csv)
     summary at the top of the CSV; so did `--csv x.csv > x.csv` (then the rename lost it). An output
     that resolves to this process's standard output counts as `-`: the summary goes to stderr."""
     with open(tmp_path / "x.csv", "w") as out:
-        proc = subprocess.run([sys.executable, "-c", "import sys; from kss747.cli import main; "
-                               "main(sys.argv[1:])", "fly", "--scenario", "rest", "--seconds",
+        proc = subprocess.run([sys.executable, "-c", "import sys; from kss747.cli import cli; "
+                               "cli(sys.argv[1:])", "fly", "--scenario", "rest", "--seconds",
                                "0.1", "--csv", csv], stdout=out, stderr=subprocess.PIPE,
                               text=True, cwd=tmp_path, timeout=600)   # a hang guard
     assert proc.returncode == 0, proc.stderr

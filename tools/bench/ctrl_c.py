@@ -54,7 +54,7 @@ def live(session: int) -> list[psutil.Process]:
 
 def once(args: list[str], after: float, signals: int, env: dict) -> tuple[float, int, str, int]:
     """(seconds from SIGINT to exit, exit status, last stderr line, processes left)."""
-    child = subprocess.Popen([sys.executable, "-c", "from kss747.cli import main; main()", *args],
+    child = subprocess.Popen([sys.executable, "-c", "from kss747.cli import cli; cli()", *args],
                              env=env,
                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                              start_new_session=True)

@@ -28,7 +28,7 @@ def whole(repeats: int) -> None:
         for _ in range(repeats):
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t = time.perf_counter()
-            subprocess.run([sys.executable, "-c", "from kss747.cli import main; main()", "omct",
+            subprocess.run([sys.executable, "-c", "from kss747.cli import cli; cli()", "omct",
                             "--json", "--plot", tmp],
                            check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             walls.append(time.perf_counter() - t)

@@ -446,7 +446,7 @@ def test_kss747_cache_errors_are_one_line(caches, env, message):
 
 
 def test_kss747_cache_says_a_bad_translation_limit_and_uses_the_default(caches):
-    done = subprocess.run([sys.executable, "-c", "from kss747.cli import main; main()",
+    done = subprocess.run([sys.executable, "-c", "from kss747.cli import cli; cli()",
                            "cache"], capture_output=True, text=True, timeout=600,
                           env=dict(os.environ, PYTHONPATH=str(REPO),
                                    SIGMA2_TRANSLATE_LIMIT="lots"))

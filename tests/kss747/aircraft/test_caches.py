@@ -307,7 +307,7 @@ def test_kss747_fly_says_an_untrusted_cache_in_one_line(tmp_path):
     directory = tmp_path / "shared"
     directory.mkdir()
     os.chmod(directory, 0o777)
-    done = subprocess.run([sys.executable, "-c", "from kss747.cli import main; main()", "fly",
+    done = subprocess.run([sys.executable, "-c", "from kss747.cli import cli; cli()", "fly",
                            "--scenario", "roll", "--seconds", "1"], capture_output=True,
                           text=True, timeout=600,
                           env=dict(os.environ, KSS747_CACHE=str(directory),

@@ -188,7 +188,7 @@ def test_a_full_standard_output_is_a_message_not_a_traceback():
     if not os.path.exists("/dev/full"):
         pytest.skip("no /dev/full here")
     with open("/dev/full", "w") as full:
-        proc = subprocess.run([sys.executable, "-c", "from kss747.cli import main; main()",
+        proc = subprocess.run([sys.executable, "-c", "from kss747.cli import cli; cli()",
                                "fly", "--list"], stdout=full, stderr=subprocess.PIPE, text=True,
                               timeout=600)    # a hang guard
     assert proc.returncode == 1

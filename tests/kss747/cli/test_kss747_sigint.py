@@ -23,7 +23,8 @@ COMMANDS = {
     "fly": ("sigma2.tiers", "call", 1, ["fly", "--scenario", "aileron-step", "--seconds", "600"]),
     "fly-jsbsim": ("kss747.aircraft.recorder", "FrameReader.frame", 50,  # between JSBSim frames
                    ["fly", "--scenario", "roll", "--seconds", "20"]),
-    "compare": ("kss747.washout", "run", 1, ["compare", "--scenario", "rest", "--seconds", "1"]),
+    "compare": ("kss747.washout", "run_as_written", 1,
+                ["compare", "--scenario", "rest", "--seconds", "1"]),
     "timing": ("sigma2.tiers", "call", 1, ["timing", "--scenario", "rest", "--seconds", "1"]),
     "platform": ("kss747.platform.description", "single_dof_limits", 1, ["platform"]),
 }
@@ -117,7 +118,7 @@ def test_an_interrupted_sweep_writes_its_finished_runs(tmp_path, signals, group,
 
 
 def test_in_process_callers_get_their_handler_back(monkeypatch):
-    """``main([...])`` in a process that goes on (here pytest's): an interrupted command exits
+    """``cli([...])`` in a process that goes on (here pytest's): an interrupted command exits
     130 with its line, and the caller's SIGINT handler is in place again afterwards."""
     from kss747 import harness
 

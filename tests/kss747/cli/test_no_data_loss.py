@@ -27,7 +27,7 @@ REPO = Path(__file__).resolve().parents[3]
 CHILD = """
 import json, sys
 from click.testing import CliRunner
-from kss747.cli import main as kss747
+from kss747.cli import cli as kss747
 from sigma2.cli import main as sigma2
 runs = []
 for tool, args in json.loads(sys.argv[1]):
