@@ -5,6 +5,7 @@ instruction)."""
 from __future__ import annotations
 
 import os
+import signal
 
 import pytest
 from hypothesis import HealthCheck, settings
@@ -18,6 +19,12 @@ from sigma2.machine import DEFAULT_TRANSLATE_AFTER
 settings.register_profile("any-machine", deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("any-machine")
+
+# Nor on how the suite was started: a background job of a shell without job control (or
+# nohup) starts with SIGINT ignored, and every child would inherit that; the Ctrl-C tests need
+# Python's own handler here and the default one in the children (an exec resets a handler).
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 CACHE_SETTINGS = {"KSS747_CACHE": "kss747", "SIGMA2_TRANSLATE_DIR": "translated",
